@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.20)
+project(forcebench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FB_WERROR "Treat warnings in forcebench's own code as errors" ON)
+option(FB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FB_BUILD_TESTS "Build the tests" ON)
+
+find_package(mujoco 2.2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Off-screen rendering is optional: without OSMesa forcebench builds and runs, and --frames
+# explains why it cannot render.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(OSMESA_LIBRARY OSMesa)
+find_path(LODEPNG_INCLUDE_DIR lodepng.h)
+find_library(LODEPNG_LIBRARY lodepng)
+if(OSMESA_INCLUDE_DIR AND OSMESA_LIBRARY AND LODEPNG_INCLUDE_DIR AND LODEPNG_LIBRARY)
+  set(FB_HAVE_RENDER ON)
+else()
+  set(FB_HAVE_RENDER OFF)
+endif()
+message(STATUS "forcebench: off-screen rendering (OSMesa + lodepng): ${FB_HAVE_RENDER}")
+
+# Version and build context, recorded in every metrics.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT FB_GIT_REVISION)
+  set(FB_GIT_REVISION "unknown")
+endif()
+configure_file(src/core/build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
+
+set(FB_WARNINGS -Wall -Wextra -Wpedantic)
+if(FB_WERROR)
+  list(APPEND FB_WARNINGS -Werror)
+endif()
+if(FB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One static library per folder of src/; dependencies point one way (STYLE.md).
+function(fb_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
+  add_library(fb_${name} STATIC ${srcs})
+  target_include_directories(fb_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src
+                                               ${CMAKE_BINARY_DIR}/generated)
+  target_compile_options(fb_${name} PRIVATE ${FB_WARNINGS})
+  target_link_libraries(fb_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+fb_module(core)
+fb_module(control DEPS fb_core Eigen3::Eigen)
+fb_module(sensing DEPS fb_core)
+fb_module(metrics DEPS fb_core)
+fb_module(scenario DEPS fb_core fb_control fb_sensing nlohmann_json::nlohmann_json)
+fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
+fb_module(record DEPS fb_core fb_metrics nlohmann_json::nlohmann_json Threads::Threads)
+fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
+target_compile_definitions(fb_plant PUBLIC FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+
+if(FB_HAVE_RENDER)
+  file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/record/render/*.cc)
+  target_sources(fb_record PRIVATE ${render_srcs})
+  target_include_directories(fb_record PRIVATE ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
+  target_link_libraries(fb_record PUBLIC mujoco::mujoco ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY})
+  target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=1)
+else()
+  target_link_libraries(fb_record PUBLIC mujoco::mujoco)
+  target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=0)
+endif()
+
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
+add_executable(forcebench ${cli_srcs})
+target_link_libraries(forcebench PRIVATE fb_runner CLI11::CLI11)
+target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
+
+if(FB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

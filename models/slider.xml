@@ -1,0 +1,75 @@
+<!-- forcebench reference plant (paper §IV): a 1 kg tool on a vertical slide, a 3-axis force
+     sensor, and a roller pressing on a rigid plate carried by a vertical spring k_e(t).
+     Units: SI. World frame: x along the workpiece, z up. At tool_z = 0 the roller's lowest point
+     touches the plate's top face at its rest height (z = 0). Masses, friction, spring stiffness,
+     contact parameters, timestep and integrator are written from the scenario at load time. -->
+<mujoco model="forcebench-slider">
+  <compiler angle="radian" inertiafromgeom="true"/>
+  <option timestep="0.0005" integrator="Euler" gravity="0 0 -9.81"/>
+  <size nconmax="50" njmax="100"/>
+
+  <visual>
+    <global offwidth="1280" offheight="960"/>
+    <quality shadowsize="0"/>
+    <map force="0.005"/>
+    <scale forcewidth="0.02" contactwidth="0.03" contactheight="0.01"/>
+  </visual>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.2 0.25 0.3" rgb2="0.25 0.3 0.35"
+             width="256" height="256"/>
+    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0"/>
+    <material name="steel" rgba="0.65 0.67 0.7 1"/>
+    <material name="plate" rgba="0.85 0.55 0.25 1"/>
+    <material name="tool" rgba="0.2 0.45 0.8 1"/>
+    <material name="sensor" rgba="0.9 0.8 0.2 1"/>
+    <material name="roller" rgba="0.15 0.15 0.15 1"/>
+  </asset>
+
+  <default>
+    <geom contype="0" conaffinity="0" condim="3" friction="0.3 0.005 0.0001"/>
+  </default>
+
+  <worldbody>
+    <light name="key" pos="0.3 -0.6 0.8" dir="-0.3 0.6 -0.8" diffuse="0.8 0.8 0.8"/>
+    <geom name="floor" type="plane" pos="0 0 -0.12" size="0.4 0.4 0.01" material="grid"/>
+    <camera name="side" pos="0 -0.55 0.08" xyaxes="1 0 0 0 0 1"/>
+    <camera name="contact" pos="0 -0.18 0.01" xyaxes="1 0 0 0 0 1"/>
+
+    <!-- Spring mount of the plate: k_e(t) is the joint stiffness, the profile its rest height. -->
+    <geom name="mount" type="cylinder" fromto="0 0 -0.12 0 0 -0.03" size="0.008" material="steel"/>
+    <body name="plate" pos="0 0 -0.01">
+      <joint name="plate_z" type="slide" axis="0 0 1" stiffness="4000" damping="20"/>
+      <geom name="plate" type="box" size="0.12 0.04 0.01" mass="0.5" material="plate"/>
+    </body>
+
+    <!-- The tool: slide joint driven by a PD force servo through the motor below. -->
+    <geom name="rail" type="box" pos="0 0.03 0.2" size="0.006 0.004 0.12" material="steel"/>
+    <body name="tool" pos="0 0 0.07">
+      <joint name="tool_z" type="slide" axis="0 0 1" damping="1" frictionloss="3"/>
+      <geom name="flange" type="box" size="0.03 0.025 0.02" mass="0.7" material="tool"/>
+      <body name="sensor" pos="0 0 -0.03">
+        <site name="ft_site" pos="0 0 0" size="0.005"/>
+        <geom name="sensor" type="cylinder" size="0.02 0.01" mass="0.2" material="sensor"/>
+        <body name="roller" pos="0 0 -0.02">
+          <joint name="roller_spin" type="hinge" axis="0 1 0" damping="1e-5"/>
+          <geom name="roller" type="capsule" fromto="0 -0.015 0 0 0.015 0" size="0.02"
+                mass="0.1" material="roller"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <contact>
+    <pair name="roller_plate" geom1="roller" geom2="plate" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001"
+          solref="0.002 1" solimp="0.99 0.99 0.001"/>
+  </contact>
+
+  <actuator>
+    <motor name="tool_servo" joint="tool_z" gear="1" ctrllimited="false"/>
+  </actuator>
+
+  <sensor>
+    <force name="ft_force" site="ft_site"/>
+  </sensor>
+</mujoco>

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The main job: install what is missing, build, run the paper's scenario suites and print
+# their summary tables. Results land in results/<run>/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+echo
+echo "== paper simulation suite (paper §IV): slider on the spring plate =="
+build/forcebench run scenarios/paper-sim/ --out results

@@ -1,0 +1,92 @@
+// forcebench list : scenarios, controllers with their parameters, presets, models.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "control/registry.h"
+#include "core/errors.h"
+#include "plant/model_files.h"
+#include "scenario/json_strict.h"
+
+namespace fb {
+namespace {
+
+void PrintTable(const ParamTable& t) {
+  for (const ParamSpec& p : t) {
+    std::string def;
+    if (p.kind == ParamKind::kChoice)
+      def = "\"" + p.default_choice + "\"";
+    else if (p.kind == ParamKind::kBool)
+      def = p.default_value != 0 ? "true" : "false";
+    else {
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%g", p.default_value);
+      def = buf;
+    }
+    std::printf("    %-22s default %-10s %s; %s\n", p.name.c_str(), def.c_str(),
+                p.RangeText().c_str(), p.description.c_str());
+  }
+}
+
+void ListScenarios(const std::string& root) {
+  namespace fs = std::filesystem;
+  std::printf("scenarios (in %s):\n", root.c_str());
+  if (!fs::is_directory(root)) return;
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const std::string& f : files) {
+    std::string desc;
+    try {
+      const auto j = LoadStrictJsonFile(f);
+      if (j.contains("description") && j["description"].is_string())
+        desc = j["description"].get<std::string>();
+    } catch (const std::exception&) {
+      desc = "(unreadable)";
+    }
+    std::printf("  %-44s %s\n", f.c_str(), desc.c_str());
+  }
+}
+
+}  // namespace
+
+void AddListCommand(CLI::App& app, int* exit_code) {
+  auto dir = std::make_shared<std::string>("scenarios");
+  CLI::App* cmd = app.add_subcommand("list",
+                                     "List scenarios, controllers and their parameters, presets, "
+                                     "models");
+  cmd->add_option("--scenarios", *dir, "folder searched for scenario files")->capture_default_str();
+  cmd->callback([dir, exit_code] {
+    ListScenarios(*dir);
+    std::printf("\ncontrollers (/control/controller/type):\n");
+    for (const ControllerEntry& e : ControllerRegistry()) {
+      std::printf("  %s: %s\n", e.name.c_str(), e.summary.c_str());
+      PrintTable(e.params());
+    }
+    std::printf("\npresets (/control/controller/preset):\n");
+    for (const Preset& p : PresetTable()) {
+      std::printf("  %s for %s%s:", p.name.c_str(), p.controller.c_str(),
+                  p.mode.empty() ? "" : (" mode " + p.mode).c_str());
+      for (const PresetValue& v : p.values) {
+        if (v.choice.empty())
+          std::printf(" %s=%g", v.name.c_str(), v.number);
+        else
+          std::printf(" %s=%s", v.name.c_str(), v.choice.c_str());
+      }
+      std::printf("\n      %s\n", p.rationale.c_str());
+    }
+    std::printf("\nmodels (in %s):\n", ModelsDir().c_str());
+    namespace fs = std::filesystem;
+    std::vector<std::string> models;
+    if (fs::is_directory(ModelsDir()))
+      for (const auto& e : fs::directory_iterator(ModelsDir()))
+        if (e.path().extension() == ".xml") models.push_back(e.path().filename().string());
+    std::sort(models.begin(), models.end());
+    for (const std::string& m : models) std::printf("  %s\n", m.c_str());
+    *exit_code = kExitOk;
+  });
+}
+
+}  // namespace fb

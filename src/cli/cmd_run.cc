@@ -1,0 +1,76 @@
+// forcebench run SCENARIO... : simulate, write results/<run>/, print a summary table.
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/summary.h"
+#include "core/errors.h"
+#include "runner/run.h"
+
+namespace fb {
+namespace {
+
+struct RunArgs {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> sets;
+  std::vector<std::string> only;
+  std::string out = "results";
+  bool frames = false;
+  bool quiet = false;
+};
+
+int DoRun(const RunArgs& a) {
+  // Everything is loaded and validated before the first run: bad input writes nothing.
+  const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
+  const bool tty = isatty(fileno(stderr));
+  std::vector<SummaryRow> rows;
+  int rc = kExitOk;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Scenario& s = all[i];
+    RunOptions opt;
+    opt.out_dir = a.out;
+    opt.frames = a.frames;
+    if (tty && !a.quiet) {
+      opt.progress = [&](Tick k, Tick n) {
+        std::fprintf(stderr, "\r[%zu/%zu] %-40s %3d%%", i + 1, all.size(), s.name.c_str(),
+                     static_cast<int>(100 * k / std::max<Tick>(n, 1)));
+        std::fflush(stderr);
+      };
+    }
+    const RunResult r = RunScenario(s, opt);
+    if (tty && !a.quiet) std::fprintf(stderr, "\r\033[K");
+    if (!a.quiet)
+      std::fprintf(stderr, "[%zu/%zu] %s: %s (%.2f s wall) -> %s\n", i + 1, all.size(),
+                   s.name.c_str(), OutcomeName(r.outcome), r.wall_time_s, r.dir.c_str());
+    if (r.outcome != Outcome::kCompleted) {
+      std::fprintf(stderr, "forcebench: run %s %s: %s\n", s.name.c_str(), OutcomeName(r.outcome),
+                   r.reason.c_str());
+      rc = kExitRunFailed;
+    }
+    rows.push_back(SummaryRowFrom(s, r.metrics));
+  }
+  PrintSummary(rows, stdout);
+  return rc;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("run", "Run scenarios; write results/<run>/ and print a summary table");
+  cmd->add_option("scenarios", args->scenarios, "scenario files or folders of them")->required();
+  cmd->add_option("--set", args->sets,
+                  "override a value: /json/pointer=VALUE (JSON, or a bare string); repeatable");
+  cmd->add_option("--only", args->only,
+                  "run only the runs whose names match this shell pattern; repeatable");
+  cmd->add_option("--out", args->out, "folder that receives one sub-folder per run")
+      ->capture_default_str();
+  cmd->add_flag("--frames", args->frames, "write rendered PNG frames into <run>/frames/");
+  cmd->add_flag("-q,--quiet", args->quiet, "print only the summary table");
+  cmd->callback([args, exit_code] { *exit_code = DoRun(*args); });
+}
+
+}  // namespace fb

@@ -1,0 +1,33 @@
+// forcebench validate SCENARIO... : load and check, no simulation.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+
+namespace fb {
+
+void AddValidateCommand(CLI::App& app, int* exit_code) {
+  struct Args {
+    std::vector<std::string> scenarios, sets, only;
+    bool print = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("validate", "Load and check scenarios without simulating");
+  cmd->add_option("scenarios", args->scenarios, "scenario files or folders of them")->required();
+  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable");
+  cmd->add_option("--only", args->only, "check only the runs matching this shell pattern");
+  cmd->add_flag("--print", args->print, "print each resolved scenario (every default filled)");
+  cmd->callback([args, exit_code] {
+    const std::vector<Scenario> all = LoadAll(args->scenarios, args->sets, args->only);
+    for (const Scenario& s : all) {
+      if (args->print)
+        std::printf("%s\n", s.resolved.dump(2).c_str());
+      else
+        std::printf("ok %s (%s)\n", s.name.c_str(), s.source.c_str());
+    }
+    *exit_code = kExitOk;
+  });
+}
+
+}  // namespace fb

@@ -1,0 +1,26 @@
+// The forcebench verbs. Each registers its subcommand on the CLI11 app and returns the exit
+// code through *exit_code when it runs. No simulation logic lives here.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace fb {
+
+void AddRunCommand(CLI::App& app, int* exit_code);
+void AddValidateCommand(CLI::App& app, int* exit_code);
+void AddListCommand(CLI::App& app, int* exit_code);
+
+// Shared helpers.
+// Expands folders into their *.json files (sorted); keeps files as given.
+std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);
+// Loads every scenario of every file with the overrides; throws InputError on the first error.
+// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error.
+std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
+                              const std::vector<std::string>& set_args,
+                              const std::vector<std::string>& only = {});
+
+}  // namespace fb

@@ -1,0 +1,41 @@
+#include <algorithm>
+#include <filesystem>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+
+namespace fb {
+
+std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    if (fs::is_directory(a)) {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(a))
+        if (e.path().extension() == ".json") files.push_back(e.path().string());
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw InputError(a + ": the folder holds no .json scenario");
+      out.insert(out.end(), files.begin(), files.end());
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
+std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
+                              const std::vector<std::string>& set_args,
+                              const std::vector<std::string>& only) {
+  std::vector<Override> overrides;
+  for (const std::string& s : set_args) overrides.push_back(ParseOverride(s));
+  std::vector<Scenario> all;
+  for (const std::string& p : ExpandScenarioPaths(paths)) {
+    std::vector<Scenario> v = LoadScenarioFile(p, overrides, only);
+    all.insert(all.end(), v.begin(), v.end());
+  }
+  if (all.empty() && !only.empty()) throw InputError("--only: no run matches the given patterns");
+  return all;
+}
+
+}  // namespace fb

@@ -1,0 +1,53 @@
+#include "cli/summary.h"
+
+#include <cmath>
+
+namespace fb {
+namespace {
+
+double Get(const nlohmann::ordered_json& j, const std::vector<std::string>& path) {
+  const nlohmann::ordered_json* p = &j;
+  for (const std::string& k : path) {
+    if (!p->is_object() || !p->contains(k)) return NAN;
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : NAN;
+}
+
+std::string Label(const Scenario& s) {
+  const std::string& t = s.controller.type;
+  if (t == "ahi") {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "ahi σ=%g", s.controller.values.Num("sigma"));
+    return buf;
+  }
+  if (t == "dahi") return "dahi " + s.controller.values.Choice("mode");
+  return t;
+}
+
+}  // namespace
+
+SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& m) {
+  SummaryRow r;
+  r.name = s.name;
+  r.controller = Label(s);
+  r.outcome = m["outcome"]["status"].get<std::string>();
+  r.overshoot_pct = Get(m, {"force_true", "contact", "overshoot_pct"});
+  r.rise_time_s = Get(m, {"force_true", "contact", "rise_time_s"});
+  r.rmse_N = Get(m, {"force_true", "tracking", "rmse_N"});
+  r.max_abs_err_N = Get(m, {"force_true", "tracking", "max_abs_err_N"});
+  r.sigma_contact_mean = Get(m, {"telemetry", "sigma", "contact", "mean"});
+  r.sigma_tracking_mean = Get(m, {"telemetry", "sigma", "tracking", "mean"});
+  return r;
+}
+
+void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out) {
+  std::fprintf(out, "%-32s %-14s %-10s %10s %8s %9s %9s %9s %9s\n", "run", "controller", "outcome",
+               "overshoot%", "rise_s", "rmse_N", "maxerr_N", "σ_contact", "σ_track");
+  for (const SummaryRow& r : rows)
+    std::fprintf(out, "%-32s %-14s %-10s %10.2f %8.3f %9.4f %9.4f %9.5f %9.5f\n", r.name.c_str(),
+                 r.controller.c_str(), r.outcome.c_str(), r.overshoot_pct, r.rise_time_s, r.rmse_N,
+                 r.max_abs_err_N, r.sigma_contact_mean, r.sigma_tracking_mean);
+}
+
+}  // namespace fb

@@ -1,0 +1,21 @@
+// The summary table printed after runs: one row per run, headline metrics of the true force.
+#pragma once
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace fb {
+
+struct SummaryRow {
+  std::string name, controller, outcome;
+  double overshoot_pct, rise_time_s, rmse_N, max_abs_err_N, sigma_contact_mean, sigma_tracking_mean;
+};
+
+SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& metrics);
+void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out);
+
+}  // namespace fb

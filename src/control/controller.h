@@ -1,0 +1,51 @@
+// The controller interface. Controllers know nothing of MuJoCo: plain structs in, plain structs
+// out, so every control law can be tested against an analytic plant.
+//
+// Frames: world frame, x along the workpiece (position-controlled), z up (force-controlled).
+// The tool presses downwards (-z); forces are magnitudes of the normal contact force.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fb {
+
+struct ControlInput {
+  double t_s = 0.0;    // t_k = k*T [s]
+  double f_e_N = 0.0;  // measured normal contact force, >= 0 [N]
+  double f_d_N = 0.0;  // desired normal contact force, > 0 [N]
+  double x_d_m = 0.0;  // reference position along the path, world x [m]
+  double z_d_m = 0.0;  // reference position along the normal, world z [m]
+};
+
+enum class ControlStatus : std::uint8_t {
+  kOk = 0,
+  kInputNotFinite = 1,  // an input was NaN/inf: the previous command is held
+  kStateNotFinite = 2,  // the internal state went non-finite: the previous command is held
+};
+
+struct ControlOutput {
+  double x_c_m = 0.0;  // commanded tool position, world x [m]
+  double z_c_m = 0.0;  // commanded tool position, world z [m]
+  ControlStatus status = ControlStatus::kOk;
+};
+
+// Lifecycle: construct from validated parameters -> Reset() -> Update() once per tick.
+// Update() allocates nothing and never throws.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  // Reassigns all mutable state; Reset() followed by the same inputs gives the same outputs.
+  virtual void Reset() = 0;
+
+  virtual ControlOutput Update(const ControlInput& in) noexcept = 0;
+
+  // Names of the telemetry scalars with units (e.g. "sigma", "rho_m_per_s"), fixed at
+  // construction; Telemetry() points at as many values, valid after each Update().
+  virtual const std::vector<std::string>& TelemetryNames() const = 0;
+  virtual const double* Telemetry() const = 0;
+};
+
+}  // namespace fb

@@ -1,0 +1,34 @@
+#include "plant/model_files.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/errors.h"
+#include "plant/mujoco_guard.h"
+
+namespace fb {
+
+std::string ModelsDir() {
+  const char* env = std::getenv("FORCEBENCH_MODELS");
+  return env && *env ? std::string(env) : std::string(FB_MODELS_DIR);
+}
+
+mjModel* LoadModelFile(const std::string& file) {
+  const std::string path = ModelsDir() + "/" + file;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return LoadModelFromString(ss.str(), file);
+}
+
+int IntegratorFromName(const std::string& name) {
+  if (name == "Euler") return mjINT_EULER;
+  if (name == "RK4") return mjINT_RK4;
+  if (name == "implicit") return mjINT_IMPLICIT;
+  throw std::logic_error("unknown integrator " + name);
+}
+
+}  // namespace fb

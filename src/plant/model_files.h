@@ -1,0 +1,19 @@
+// Finding and loading the MJCF files in models/.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+namespace fb {
+
+// The models folder: $FORCEBENCH_MODELS if set, else the source tree's models/.
+std::string ModelsDir();
+
+// Loads models/<file>; throws InputError naming the path and MuJoCo's message.
+mjModel* LoadModelFile(const std::string& file);
+
+// mjINT_EULER etc. from "Euler" | "RK4" | "implicit".
+int IntegratorFromName(const std::string& name);
+
+}  // namespace fb

@@ -1,0 +1,74 @@
+// Shared machinery of MuJoCo plants: model ownership, the substep loop with divergence guards,
+// contact-force and force-sensor reading. Subclasses add the servo and the workpiece.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plant/plant.h"
+
+namespace fb {
+
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+// Id lookups that throw InputError naming the model and the missing element.
+int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string& model_name);
+
+class MujocoPlant : public Plant {
+ public:
+  // Takes ownership of m. period_s / m->opt.timestep must be whole (checked at load).
+  MujocoPlant(mjModel* m, std::string model_name, double period_s);
+
+  PlantReading Read() const override { return reading_; }
+  AdvanceResult Advance(Tick k, double x_c_m, double z_c_m, const PathState& path) override;
+  std::string ModelXml() const override { return model_xml_; }
+  const mjModel* model() const override { return m_.get(); }
+  const mjData* data() const override { return d_.get(); }
+
+ protected:
+  // Called before every physics step with the time at the start of that step.
+  virtual void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) = 0;
+  // Fills reading_.x_m/z_m and the extras after a forward pass.
+  virtual void AfterForward(double x_path_m) = 0;
+
+  // Forward pass at the current state, then contact force and sensor into reading_.
+  // Returns false (and sets *reason) on a MuJoCo error.
+  bool ForwardAndRead(double x_path_m, std::string* reason);
+
+  // Geoms whose contacts count as tool-workpiece contact.
+  void SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms);
+  // The force sensor and the body whose subtree hangs below it (for the gravity tare).
+  void SetForceSensor(int sensor_id, int site_id, int sensed_body_id);
+  // Snapshot of the MJCF as simulated, after run-time parameters were written into m.
+  void CaptureModelXml();
+
+  mjModel* m() { return m_.get(); }
+  mjData* d() { return d_.get(); }
+  const mjModel* m() const { return m_.get(); }
+  const mjData* d() const { return d_.get(); }
+  int substeps() const { return n_sub_; }
+  double period_s() const { return period_s_; }
+  const std::string& model_name() const { return model_name_; }
+
+  PlantReading reading_;
+
+ private:
+  std::unique_ptr<mjModel, MjModelDeleter> m_;
+  std::unique_ptr<mjData, MjDataDeleter> d_;
+  std::string model_name_;
+  std::string model_xml_;
+  double period_s_;
+  int n_sub_;
+  std::vector<int> tool_geoms_, workpiece_geoms_;
+  int sensor_adr_ = -1, site_id_ = -1, sensed_body_ = -1;
+};
+
+}  // namespace fb

@@ -1,0 +1,119 @@
+#include "plant/slider_plant.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "plant/model_files.h"
+#include "plant/mujoco_guard.h"
+
+namespace fb {
+namespace {
+
+// Scales the masses and inertias of body and its descendants so the subtree weighs mass_kg.
+void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
+  double total = 0.0;
+  for (int b = 0; b < m->nbody; ++b)
+    for (int p = b; p > 0; p = m->body_parentid[p])
+      if (p == body) {
+        total += m->body_mass[b];
+        break;
+      }
+  const double scale = mass_kg / total;
+  for (int b = 0; b < m->nbody; ++b)
+    for (int p = b; p > 0; p = m->body_parentid[p])
+      if (p == body) {
+        m->body_mass[b] *= scale;
+        for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= scale;
+        break;
+      }
+}
+
+}  // namespace
+
+SliderPlant::SliderPlant(const Scenario& s)
+    : MujocoPlant(LoadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),
+                  s.period_s()) {
+  const ParamValues& p = s.plant.values;
+  const ParamValues& w = s.workpiece.values;
+  const std::string& name = model_name();
+  mjModel* mm = m();
+  mm->opt.timestep = s.timestep_s();
+  mm->opt.integrator = IntegratorFromName(s.physics.Choice("integrator"));
+
+  const int tool_j = RequireId(mm, mjOBJ_JOINT, "tool_z", name);
+  plate_jnt_ = RequireId(mm, mjOBJ_JOINT, "plate_z", name);
+  tool_qpos_ = mm->jnt_qposadr[tool_j];
+  tool_dof_ = mm->jnt_dofadr[tool_j];
+  plate_qpos_ = mm->jnt_qposadr[plate_jnt_];
+  plate_dof_ = mm->jnt_dofadr[plate_jnt_];
+  servo_act_ = RequireId(mm, mjOBJ_ACTUATOR, "tool_servo", name);
+  const int tool_body = RequireId(mm, mjOBJ_BODY, "tool", name);
+  const int plate_body = RequireId(mm, mjOBJ_BODY, "plate", name);
+
+  // Plant parameters (eq. 48 friction; the slide's own mass m).
+  SetSubtreeMass(mm, tool_body, p.Num("tool_mass_kg"));
+  mm->dof_damping[tool_dof_] = p.Num("viscous_friction_N_s_per_m");
+  mm->dof_frictionloss[tool_dof_] = p.Num("coulomb_friction_N");
+  servo_.estimated_mass_kg = p.Num("estimated_mass_kg");
+  servo_.omega_rad_per_s = 2.0 * M_PI * p.Num("servo_frequency_Hz");
+  servo_.zeta = p.Num("servo_damping_ratio");
+
+  // Workpiece: the plate on its spring; the contact far stiffer than k_e.
+  SetSubtreeMass(mm, plate_body, w.Num("plate_mass_kg"));
+  mm->dof_damping[plate_dof_] = w.Num("plate_damping_N_s_per_m");
+  stiffness_ = SpringStiffnessFrom(w);
+  profile_ = SurfaceProfileFrom(w, s.task.Num("path_start_x_m"));
+  mm->jnt_stiffness[plate_jnt_] = stiffness_.At(0.0);
+  const int pair = RequireId(mm, mjOBJ_PAIR, "roller_plate", name);
+  mm->pair_solref[mjNREF * pair + 0] = w.Num("contact_timeconst_s");
+  mm->pair_solimp[mjNIMP * pair + 0] = w.Num("contact_impedance");
+  mm->pair_solimp[mjNIMP * pair + 1] = w.Num("contact_impedance");
+  mj_setConst(mm, d());
+  plate_weight_N_ = mm->body_subtreemass[plate_body] * (-mm->opt.gravity[2]);
+  initial_gap_m_ = s.task.Num("initial_gap_m");
+
+  SetContactGeoms({RequireId(mm, mjOBJ_GEOM, "roller", name)},
+                  {RequireId(mm, mjOBJ_GEOM, "plate", name)});
+  SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
+                 RequireId(mm, mjOBJ_SITE, "ft_site", name),
+                 RequireId(mm, mjOBJ_BODY, "sensor", name));
+  CaptureModelXml();
+
+  extra_names_ = {"servo_force_N", "plate_z_m", "surface_rest_z_m", "k_e_N_per_m"};
+  extras_.assign(extra_names_.size(), 0.0);
+}
+
+void SliderPlant::Reset() {
+  mj_resetData(m(), d());
+  d()->qpos[tool_qpos_] = initial_gap_m_;
+  last_servo_force_N_ = 0.0;
+  BeforeStep(0.0, 0.0, initial_gap_m_, profile_.start_x_m);
+  std::string err;
+  if (!ForwardAndRead(profile_.start_x_m, &err))
+    throw InputError(model_name() + ": MuJoCo error in the initial state: " + err);
+}
+
+void SliderPlant::BeforeStep(double t_s, double /*x_c_m*/, double z_c_m, double x_path_m) {
+  mjModel* mm = m();
+  mjData* dd = d();
+  // The workpiece: k_e(t) and the rest height of the plate under the path; the fixture carries
+  // the plate's weight so that its rest height is exactly the profile.
+  mm->jnt_stiffness[plate_jnt_] = stiffness_.At(t_s);
+  mm->qpos_spring[plate_qpos_] = profile_.HeightAt(x_path_m);
+  dd->qfrc_applied[plate_dof_] = plate_weight_N_;
+  // The servo, at the physics rate.
+  last_servo_force_N_ =
+      servo_.Force(z_c_m, dd->qpos[tool_qpos_], dd->qvel[tool_dof_], -mm->opt.gravity[2]);
+  dd->ctrl[servo_act_] = last_servo_force_N_;
+}
+
+void SliderPlant::AfterForward(double x_path_m) {
+  reading_.x_m = x_path_m;
+  reading_.z_m = d()->qpos[tool_qpos_];
+  extras_[0] = last_servo_force_N_;
+  extras_[1] = d()->qpos[plate_qpos_];
+  extras_[2] = m()->qpos_spring[plate_qpos_];
+  extras_[3] = m()->jnt_stiffness[plate_jnt_];
+}
+
+}  // namespace fb

@@ -1,0 +1,55 @@
+// The paper's §IV reference plant: a tool of mass m on a vertical slide with viscous and
+// Coulomb friction (eq. 48), driven by a PD position servo that believes the mass is m''
+// (model mismatch), pressing a roller on a plate carried by the spring k_e(t) (eq. 47).
+// For this 1-DOF plant the surface profile is the plate's rest height over time: the profile
+// evaluated at the path coordinate the reference x has reached.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plant/mujoco_plant.h"
+#include "plant/surface.h"
+#include "scenario/scenario.h"
+
+namespace fb {
+
+struct SliderServo {
+  double estimated_mass_kg = 0.8;  // m''
+  double omega_rad_per_s = 0.0;    // servo natural frequency
+  double zeta = 1.0;
+  // Servo force [N] for target z_c and state (z, ż): m'' (ω²(z_c − z) − 2ζω ż + g).
+  double Force(double z_c, double z, double z_dot, double g) const {
+    return estimated_mass_kg * (omega_rad_per_s * omega_rad_per_s * (z_c - z) -
+                                2.0 * zeta * omega_rad_per_s * z_dot + g);
+  }
+};
+
+class SliderPlant final : public MujocoPlant {
+ public:
+  // Loads models/<plant.model> and writes the scenario's parameters into it.
+  explicit SliderPlant(const Scenario& s);
+
+  void Reset() override;
+  double InitialZ() const override { return initial_gap_m_; }
+  const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
+  const double* Extras() const override { return extras_.data(); }
+  std::vector<std::string> EffortNames() const override { return {"servo_force_N"}; }
+
+ protected:
+  void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) override;
+  void AfterForward(double x_path_m) override;
+
+ private:
+  SliderServo servo_;
+  SpringStiffness stiffness_;
+  SurfaceProfile profile_;
+  double initial_gap_m_;
+  double plate_weight_N_;
+  double last_servo_force_N_ = 0.0;
+  int tool_qpos_, tool_dof_, plate_qpos_, plate_dof_, plate_jnt_, servo_act_;
+  std::vector<std::string> extra_names_;
+  std::vector<double> extras_;
+};
+
+}  // namespace fb

@@ -1,0 +1,36 @@
+// The per-tick time series of a run: named columns (names carry units), rows appended once per
+// tick into storage reserved at configure time.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace fb {
+
+class Series {
+ public:
+  Series() = default;
+  Series(std::vector<std::string> names, std::size_t reserve_rows);
+
+  // Appends one row of names().size() values. Allocates nothing while within the reserve.
+  void AddRow(const double* values);
+
+  const std::vector<std::string>& names() const { return names_; }
+  std::size_t rows() const { return names_.empty() ? 0 : data_.size() / names_.size(); }
+  std::size_t cols() const { return names_.size(); }
+  double At(std::size_t row, std::size_t col) const { return data_[row * names_.size() + col]; }
+  // Index of a column; throws std::out_of_range for an unknown name.
+  std::size_t Index(const std::string& name) const;
+  bool Has(const std::string& name) const;
+  std::vector<double> Column(const std::string& name) const;
+
+  // CSV with a header row; numbers as %.10g, so the same run gives the same bytes.
+  std::string ToCsv() const;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<double> data_;
+};
+
+}  // namespace fb

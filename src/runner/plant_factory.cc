@@ -1,0 +1,16 @@
+#include "runner/plant_factory.h"
+
+#include "core/errors.h"
+#include "plant/slider_plant.h"
+
+namespace fb {
+
+std::unique_ptr<Plant> MakePlant(const Scenario& s) {
+  if (s.plant.type == "slider" && s.workpiece.type == "spring_plate")
+    return std::make_unique<SliderPlant>(s);
+  throw InputErrorAt(
+      s.source, "/workpiece/type",
+      "plant \"" + s.plant.type + "\" cannot press on workpiece \"" + s.workpiece.type + "\"");
+}
+
+}  // namespace fb

@@ -1,0 +1,437 @@
+// Strict scenario loading: unknown keys, wrong types, out-of-range values and cross-field
+// inconsistencies are errors naming the JSON pointer and the allowed range (SPEC §6).
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "control/registry.h"
+#include "core/errors.h"
+#include "core/ticks.h"
+#include "scenario/json_strict.h"
+#include "scenario/scenario.h"
+#include "scenario/tables.h"
+#include "sensing/sensor_model.h"
+
+namespace fb {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+std::string Describe(const json& j) {
+  std::string dump = j.dump();
+  if (dump.size() > 40) dump = dump.substr(0, 37) + "...";
+  switch (j.type()) {
+    case json::value_t::string:
+      return "the string " + dump;
+    case json::value_t::boolean:
+      return "the boolean " + dump;
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    default:
+      return dump;
+  }
+}
+
+std::string Number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+class Context {
+ public:
+  Context(std::string source, const std::vector<Override>& overrides) : source_(std::move(source)) {
+    for (const Override& o : overrides) overridden_.insert(o.pointer);
+  }
+
+  [[noreturn]] void Fail(const std::string& ptr, const std::string& msg) const {
+    std::string m = msg;
+    if (overridden_.count(ptr)) m += " (the value comes from --set " + ptr + ")";
+    throw InputErrorAt(source_, ptr, m);
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::set<std::string> overridden_;
+};
+
+std::string AllowedKeys(const ParamTable& table, const std::vector<std::string>& extra) {
+  std::string s;
+  for (const std::string& e : extra) s += (s.empty() ? "" : ", ") + e;
+  for (const ParamSpec& p : table) s += (s.empty() ? "" : ", ") + p.name;
+  return s;
+}
+
+void ExpectObject(const Context& cx, const json& j, const std::string& ptr) {
+  if (!j.is_object()) cx.Fail(ptr, "expected an object, got " + Describe(j));
+}
+
+// Reads the keys of obj declared in table into values; keys listed in extra are skipped.
+void ReadTable(const Context& cx, const json& obj, const ParamTable& table, const std::string& ptr,
+               ParamValues* values, const std::vector<std::string>& extra = {}) {
+  ExpectObject(cx, obj, ptr);
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    const std::string& key = it.key();
+    if (std::find(extra.begin(), extra.end(), key) != extra.end()) continue;
+    const std::string kptr = ptr + "/" + PointerToken(key);
+    const ParamSpec* spec = FindParam(table, key);
+    if (!spec) cx.Fail(kptr, "unknown key; allowed keys here: " + AllowedKeys(table, extra));
+    const json& v = it.value();
+    switch (spec->kind) {
+      case ParamKind::kChoice: {
+        if (!v.is_string()) cx.Fail(kptr, "expected a string, got " + Describe(v));
+        const std::string s = v.get<std::string>();
+        if (std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
+          cx.Fail(kptr, "\"" + s + "\" is not allowed; expected " + spec->RangeText());
+        values->SetChoice(key, s);
+        break;
+      }
+      case ParamKind::kBool:
+        if (!v.is_boolean()) cx.Fail(kptr, "expected true or false, got " + Describe(v));
+        values->SetNum(key, v.get<bool>() ? 1.0 : 0.0);
+        break;
+      case ParamKind::kInteger:
+      case ParamKind::kNumber: {
+        if (!v.is_number()) cx.Fail(kptr, "expected a number, got " + Describe(v));
+        if (spec->kind == ParamKind::kInteger && !v.is_number_integer())
+          cx.Fail(kptr, "expected a whole number, got " + v.dump());
+        const double d = v.get<double>();
+        if (!spec->InRange(d))
+          cx.Fail(kptr, Number(d) + " is out of range; allowed " + spec->RangeText());
+        values->SetNum(key, d);
+        break;
+      }
+    }
+  }
+}
+
+ordered_json TableToJson(const ParamValues& values, const ParamTable& table) {
+  ordered_json o = ordered_json::object();
+  for (const ParamSpec& p : table) {
+    switch (p.kind) {
+      case ParamKind::kChoice:
+        o[p.name] = values.Choice(p.name);
+        break;
+      case ParamKind::kBool:
+        o[p.name] = values.Bool(p.name);
+        break;
+      case ParamKind::kInteger:
+        o[p.name] = static_cast<long long>(values.Num(p.name));
+        break;
+      case ParamKind::kNumber:
+        o[p.name] = values.Num(p.name);
+        break;
+    }
+  }
+  return o;
+}
+
+const json& Member(const json& doc, const std::string& key) {
+  static const json kEmpty = json::object();
+  auto it = doc.find(key);
+  return it == doc.end() ? kEmpty : *it;
+}
+
+// A section whose table depends on its "type" key.
+TypedSection ReadTyped(const Context& cx, const json& doc, const std::string& key,
+                       const std::map<std::string, ParamTable>& tables,
+                       const std::string& default_type, ordered_json* echo) {
+  const std::string ptr = "/" + key;
+  const json& obj = Member(doc, key);
+  ExpectObject(cx, obj, ptr);
+  TypedSection s;
+  s.type = default_type;
+  if (obj.contains("type")) {
+    if (!obj["type"].is_string()) cx.Fail(ptr + "/type", "expected a string");
+    s.type = obj["type"].get<std::string>();
+  }
+  auto it = tables.find(s.type);
+  if (it == tables.end()) {
+    std::string names;
+    for (const auto& [n, t] : tables) names += (names.empty() ? "" : ", ") + n;
+    cx.Fail(ptr + "/type", "unknown type \"" + s.type + "\"; expected one of: " + names);
+  }
+  s.values = ParamValues::Defaults(it->second);
+  ReadTable(cx, obj, it->second, ptr, &s.values, {"type"});
+  ordered_json e = ordered_json::object();
+  e["type"] = s.type;
+  e.update(TableToJson(s.values, it->second));
+  (*echo)[key] = e;
+  return s;
+}
+
+ParamValues ReadPlain(const Context& cx, const json& doc, const std::string& key,
+                      const ParamTable& table, ordered_json* echo,
+                      const std::vector<std::string>& extra = {}) {
+  ParamValues v = ParamValues::Defaults(table);
+  ReadTable(cx, Member(doc, key), table, "/" + key, &v, extra);
+  (*echo)[key] = TableToJson(v, table);
+  return v;
+}
+
+ControllerSection ReadController(const Context& cx, const json& control, double period_s,
+                                 ordered_json* echo) {
+  const std::string ptr = "/control/controller";
+  if (!control.contains("controller")) cx.Fail(ptr, "missing; a scenario names its controller");
+  const json& obj = control["controller"];
+  ExpectObject(cx, obj, ptr);
+  if (!obj.contains("type") || !obj["type"].is_string())
+    cx.Fail(ptr + "/type", "missing or not a string; expected a controller name");
+  ControllerSection c;
+  c.type = obj["type"].get<std::string>();
+  const ControllerEntry* entry = FindController(c.type);
+  if (!entry) {
+    std::string names;
+    for (const ControllerEntry& e : ControllerRegistry())
+      names += (names.empty() ? "" : ", ") + e.name;
+    cx.Fail(ptr + "/type", "unknown controller \"" + c.type + "\"; registered: " + names);
+  }
+  const ParamTable table = entry->params();
+  c.values = ParamValues::Defaults(table);
+  if (obj.contains("preset")) {
+    if (!obj["preset"].is_string()) cx.Fail(ptr + "/preset", "expected a string");
+    c.preset = obj["preset"].get<std::string>();
+    std::string mode;
+    if (FindParam(table, "mode")) {
+      mode = c.values.Choice("mode");
+      if (obj.contains("mode") && obj["mode"].is_string()) mode = obj["mode"].get<std::string>();
+    }
+    const Preset* preset = FindPreset(c.preset, c.type, mode);
+    if (!preset)
+      cx.Fail(ptr + "/preset", "no preset \"" + c.preset + "\" for controller \"" + c.type + "\"" +
+                                   (mode.empty() ? "" : " in mode \"" + mode + "\"") +
+                                   " (forcebench list shows the presets)");
+    for (const PresetValue& pv : preset->values) {
+      if (pv.choice.empty())
+        c.values.SetNum(pv.name, pv.number);
+      else
+        c.values.SetChoice(pv.name, pv.choice);
+    }
+  }
+  ReadTable(cx, obj, table, ptr, &c.values, {"type", "preset"});
+  const std::string err = entry->check(c.values, period_s);
+  if (!err.empty()) {
+    const auto colon = err.find(": ");
+    cx.Fail(ptr + "/" + err.substr(0, colon), err.substr(colon + 2));
+  }
+  ordered_json e = ordered_json::object();
+  e["type"] = c.type;
+  if (!c.preset.empty()) e["preset"] = c.preset;
+  e.update(TableToJson(c.values, table));
+  (*echo)["controller"] = e;
+  return c;
+}
+
+const std::regex& NamePattern() {
+  static const std::regex kRe("[A-Za-z0-9][A-Za-z0-9._-]{0,99}");
+  return kRe;
+}
+
+std::string ReadName(const Context& cx, const json& j, const std::string& ptr) {
+  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + Describe(j));
+  const std::string s = j.get<std::string>();
+  if (!std::regex_match(s, NamePattern()))
+    cx.Fail(ptr, "\"" + s +
+                     "\" is not a valid name; use 1-100 of A-Z a-z 0-9 . _ - "
+                     "starting with a letter or digit");
+  return s;
+}
+
+const std::vector<std::string>& SectionKeys() {
+  static const std::vector<std::string> kKeys = {"plant", "workpiece", "physics", "control",
+                                                 "task",  "sensor",    "metrics", "outputs"};
+  return kKeys;
+}
+
+Scenario Validate(const Context& cx, const json& doc, const std::string& run_name) {
+  Scenario s;
+  s.source = cx.source();
+  s.name = run_name;
+  ordered_json& r = s.resolved;
+  r["schema_version"] = kSchemaVersion;
+  r["name"] = s.name;
+  if (doc.contains("description")) {
+    if (!doc["description"].is_string()) cx.Fail("/description", "expected a string");
+    s.description = doc["description"].get<std::string>();
+  }
+  r["description"] = s.description;
+  if (doc.contains("seed")) {
+    const json& j = doc["seed"];
+    if (!j.is_number_unsigned())
+      cx.Fail("/seed", "expected a whole number >= 0, got " + Describe(j));
+    s.seed = j.get<std::uint64_t>();
+  }
+  r["seed"] = s.seed;
+
+  s.plant = ReadTyped(cx, doc, "plant", PlantTables(), "slider", &r);
+  s.workpiece = ReadTyped(cx, doc, "workpiece", WorkpieceTables(), "spring_plate", &r);
+  s.physics = ReadPlain(cx, doc, "physics", PhysicsTable(), &r);
+  s.control = ReadPlain(cx, doc, "control", ControlTable(), &r, {"controller"});
+  s.controller = ReadController(cx, Member(doc, "control"), s.period_s(), &r["control"]);
+  s.task = ReadPlain(cx, doc, "task", TaskTable(), &r);
+  s.sensor = ReadPlain(cx, doc, "sensor", SensorParamTable(), &r);
+  s.metrics = ReadPlain(cx, doc, "metrics", MetricsTable(), &r);
+  s.outputs = ReadPlain(cx, doc, "outputs", OutputsTable(), &r);
+
+  // Cross-field rules.
+  const double T = s.period_s(), dt = s.timestep_s();
+  if (ExactRatio(T, dt) == 0)
+    cx.Fail("/physics/timestep_s", Number(dt) + " does not divide the control period " + Number(T) +
+                                       " into a whole number of substeps");
+  const double duration = s.task.Num("duration_s");
+  if (ExactRatio(duration, T) == 0)
+    cx.Fail("/task/duration_s",
+            Number(duration) + " is not a whole number of control periods (" + Number(T) + " s)");
+  if (s.task.Num("tracking_start_s") > duration)
+    cx.Fail("/task/tracking_start_s",
+            Number(s.task.Num("tracking_start_s")) +
+                " is after the end of the run (duration_s = " + Number(duration) + ")");
+  if (s.workpiece.type == "spring_plate") {
+    const ParamValues& w = s.workpiece.values;
+    if (w.Num("stiffness_amplitude_N_per_m") >= w.Num("stiffness_N_per_m"))
+      cx.Fail("/workpiece/stiffness_amplitude_N_per_m",
+              Number(w.Num("stiffness_amplitude_N_per_m")) + " must be below stiffness_N_per_m (" +
+                  Number(w.Num("stiffness_N_per_m")) + ") so that k_e(t) stays positive");
+    if (w.Num("contact_timeconst_s") < 2.0 * dt)
+      cx.Fail("/workpiece/contact_timeconst_s",
+              Number(w.Num("contact_timeconst_s")) + " is below 2 * timestep_s = " +
+                  Number(2.0 * dt) + " (MuJoCo would silently clamp it)");
+  }
+  return s;
+}
+
+// Merges patch into base. An object that names a "type" replaces the base object whole, since
+// its type decides which keys are allowed.
+void MergeInto(json& base, const json& patch) {
+  for (auto it = patch.begin(); it != patch.end(); ++it) {
+    json& slot = base[it.key()];
+    if (slot.is_object() && it->is_object() && !it->contains("type"))
+      MergeInto(slot, *it);
+    else
+      slot = *it;
+  }
+}
+
+void ApplyOverride(const Context& cx, json& doc, const Override& o) {
+  json::json_pointer ptr;
+  try {
+    ptr = json::json_pointer(o.pointer);
+  } catch (const json::exception&) {
+    throw InputError("--set " + o.pointer + ": not a JSON pointer (expected /section/key)");
+  }
+  if (ptr.empty()) throw InputError("--set: the pointer must name a key, e.g. /task/force_N");
+  const json::json_pointer parent = ptr.parent_pointer();
+  if (!doc.contains(parent) || !doc[parent].is_object())
+    throw InputError("--set " + o.pointer + ": " +
+                     (parent.empty() ? std::string("/") : parent.to_string()) +
+                     " is not an object in " + cx.source());
+  doc[ptr] = o.value;
+}
+
+}  // namespace
+
+Override ParseOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || text[0] != '/')
+    throw InputError("--set " + text + ": expected /json/pointer=VALUE");
+  Override o;
+  o.pointer = text.substr(0, eq);
+  const std::string value = text.substr(eq + 1);
+  try {
+    o.value = json::parse(value);
+  } catch (const json::parse_error&) {
+    o.value = value;  // a bare word is a string
+  }
+  return o;
+}
+
+std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& source,
+                                       const std::vector<Override>& overrides,
+                                       const std::vector<std::string>& only) {
+  Context cx(source, overrides);
+  ExpectObject(cx, doc, "");
+  static const std::vector<std::string> kTop = {
+      "schema_version", "name", "description", "seed",    "plant",   "workpiece", "physics",
+      "control",        "task", "sensor",      "metrics", "outputs", "variants"};
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (std::find(kTop.begin(), kTop.end(), it.key()) == kTop.end()) {
+      std::string allowed;
+      for (const std::string& k : kTop) allowed += (allowed.empty() ? "" : ", ") + k;
+      cx.Fail("/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
+    }
+  if (!doc.contains("schema_version"))
+    cx.Fail("/schema_version",
+            "missing; this forcebench reads schema_version " + std::to_string(kSchemaVersion));
+  if (!doc["schema_version"].is_number_integer() ||
+      doc["schema_version"].get<long long>() != kSchemaVersion)
+    cx.Fail("/schema_version", "got " + doc["schema_version"].dump() +
+                                   "; this forcebench reads schema_version " +
+                                   std::to_string(kSchemaVersion));
+  if (!doc.contains("name")) cx.Fail("/name", "missing; every scenario has a name");
+  const std::string name = ReadName(cx, doc["name"], "/name");
+
+  // Each variant is the base with the variant's sections merged in.
+  std::vector<std::pair<std::string, json>> docs;
+  json base = doc;
+  base.erase("variants");
+  if (doc.contains("variants")) {
+    const json& vars = doc["variants"];
+    if (!vars.is_array() || vars.empty())
+      cx.Fail("/variants", "expected a non-empty array of objects");
+    std::set<std::string> seen;
+    for (size_t i = 0; i < vars.size(); ++i) {
+      const std::string vptr = "/variants/" + std::to_string(i);
+      const json& v = vars[i];
+      ExpectObject(cx, v, vptr);
+      if (!v.contains("name")) cx.Fail(vptr + "/name", "missing; every variant has a name");
+      const std::string vname = ReadName(cx, v["name"], vptr + "/name");
+      if (!seen.insert(vname).second)
+        cx.Fail(vptr + "/name", "duplicate variant \"" + vname + "\"");
+      json merged = base;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (it.key() == "name") continue;
+        const auto& keys = SectionKeys();
+        if (it.key() != "description" && it.key() != "seed" &&
+            std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+          cx.Fail(vptr + "/" + PointerToken(it.key()),
+                  "unknown key; a variant may set name, description, seed and the sections");
+        json patch = json::object();
+        patch[it.key()] = it.value();
+        MergeInto(merged, patch);
+      }
+      docs.emplace_back(name + "-" + vname, std::move(merged));
+    }
+  } else {
+    docs.emplace_back(name, std::move(base));
+  }
+
+  std::vector<Scenario> out;
+  for (auto& [run_name, d] : docs) {
+    if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& p) {
+          return fnmatch(p.c_str(), run_name.c_str(), 0) == 0;
+        }))
+      continue;
+    for (const Override& o : overrides) ApplyOverride(cx, d, o);
+    out.push_back(Validate(cx, d, run_name));
+  }
+  return out;
+}
+
+std::vector<Scenario> LoadScenarioFile(const std::string& path,
+                                       const std::vector<Override>& overrides,
+                                       const std::vector<std::string>& only) {
+  return LoadScenarioJson(LoadStrictJsonFile(path), path, overrides, only);
+}
+
+}  // namespace fb

@@ -1,0 +1,96 @@
+#include "scenario/tables.h"
+
+#include <cmath>
+
+namespace fb {
+
+ParamTable PhysicsTable() {
+  return {
+      NumberParam("timestep_s", 0.0005, 1e-6, 0.01,
+                  "MuJoCo timestep; period_s / timestep_s must be a whole number"),
+      ChoiceParam("integrator", {"Euler", "RK4", "implicit"}, "Euler", "MuJoCo integrator"),
+  };
+}
+
+ParamTable ControlTable() {
+  return {NumberParam("period_s", 0.004, 1e-4, 1.0, "control period T")};
+}
+
+ParamTable TaskTable() {
+  return {
+      NumberParam("force_N", 30.0, 1e-3, 1e4, "desired normal force f_d"),
+      ChoiceParam("force_profile", {"step", "ramp"}, "step",
+                  "step: f_d from t = 0; ramp: f_d rises linearly over force_ramp_s"),
+      NonNegativeParam("force_ramp_s", 0.5, "rise time of the ramp profile"),
+      NumberParam("initial_gap_m", 0.01, 0.0, 0.5,
+                  "distance between roller and surface at t = 0 (approach along z)"),
+      NumberParam("duration_s", 5.0, 1e-3, 36000.0, "length of the run"),
+      NonNegativeParam("tracking_start_s", 1.0,
+                       "when the reference x starts moving along the path (end of contact stage)"),
+      NumberParam("path_speed_m_per_s", 0.05, 0.0, 10.0, "speed of the reference x in tracking"),
+      NumberParam("path_start_x_m", 0.0, -10.0, 10.0, "reference x during the contact stage"),
+  };
+}
+
+ParamTable MetricsTable() {
+  return {
+      PositiveParam("contact_threshold_N", 0.5, "force above which the tool is in contact"),
+      NumberParam("settling_band_pct", 5.0, 0.01, 100.0, "settling band around f_d, % of f_d"),
+      NonNegativeParam("settling_allowance_s", 0.5,
+                       "tracking window starts this long after tracking_start_s"),
+  };
+}
+
+ParamTable OutputsTable() {
+  return {
+      BoolParam("frames", false, "write rendered PNG frames (also: forcebench run --frames)"),
+  };
+}
+
+const std::map<std::string, ParamTable>& PlantTables() {
+  static const std::map<std::string, ParamTable> kTables = {
+      {"slider",
+       {
+           ChoiceParam("model", {"slider.xml"}, "slider.xml", "MJCF file in models/"),
+           NumberParam("tool_mass_kg", 1.0, 0.01, 100.0,
+                       "mass m of the moving tool (slide, sensor, roller)"),
+           NumberParam("estimated_mass_kg", 0.8, 0.01, 100.0,
+                       "mass m'' the servo believes (model mismatch, paper §IV-A)"),
+           NonNegativeParam("viscous_friction_N_s_per_m", 1.0, "c_v of eq. 48"),
+           NonNegativeParam("coulomb_friction_N", 3.0, "F_c of eq. 48"),
+           NumberParam("servo_frequency_Hz", 40.0, 0.1, 1000.0,
+                       "natural frequency of the PD position servo (high gain)"),
+           NumberParam("servo_damping_ratio", 1.0, 0.01, 10.0, "damping ratio of the servo"),
+       }},
+  };
+  return kTables;
+}
+
+const std::map<std::string, ParamTable>& WorkpieceTables() {
+  static const std::map<std::string, ParamTable> kTables = {
+      {"spring_plate",
+       {
+           NumberParam("stiffness_N_per_m", 4000.0, 1.0, 1e7, "mean k_e of eq. 47"),
+           NonNegativeParam("stiffness_amplitude_N_per_m", 200.0,
+                            "amplitude of the k_e variation (eq. 47)"),
+           NonNegativeParam("stiffness_frequency_rad_per_s", M_PI / 2.0,
+                            "angular frequency of the k_e variation (eq. 47: π/2)"),
+           NumberParam(
+               "plate_mass_kg", 0.05, 1e-3, 100.0,
+               "mass of the plate on its spring (light: the paper's environment is a pure spring)"),
+           NonNegativeParam("plate_damping_N_s_per_m", 5.0, "damping of the plate's mount"),
+           ChoiceParam("profile", {"plane", "slope", "sine"}, "plane",
+                       "surface under the path: flat, rising linearly, or sinusoidal"),
+           NumberParam("slope_grade", 0.1, -1.0, 1.0, "rise of the slope per metre of path"),
+           NumberParam("sine_amplitude_m", 0.003, 0.0, 0.1, "amplitude of the sine profile"),
+           NumberParam("sine_wavelength_m", 0.1, 1e-3, 100.0, "wavelength of the sine profile"),
+           NumberParam("contact_timeconst_s", 0.002, 1e-5, 1.0,
+                       "MuJoCo solref time constant of the roller-plate contact; >= 2 timestep_s"),
+           NumberParam("contact_impedance", 0.99, 0.5, 0.9999,
+                       "MuJoCo solimp d of the roller-plate contact (stiffer towards 1)"),
+       }},
+  };
+  return kTables;
+}
+
+}  // namespace fb
