@@ -100,6 +100,7 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
   AdvanceResult r;
   const double dt = m_->opt.timestep;
   const int warnings_before = DivergenceWarningCount(d_.get());
+  BeginTick(k, x_c_m, z_c_m);
   for (int i = 0; i < n_sub_; ++i) {
     const double t = TickTime(k, period_s_) + i * dt;
     BeforeStep(t, x_c_m, z_c_m, path.x_m + path.speed_m_per_s * (i * dt));

@@ -34,6 +34,8 @@ class MujocoPlant : public Plant {
   const mjData* data() const override { return d_.get(); }
 
  protected:
+  // Called once at the start of each tick with the new command, before its substeps.
+  virtual void BeginTick(Tick /*k*/, double /*x_c_m*/, double /*z_c_m*/) {}
   // Called before every physics step with the time at the start of that step.
   virtual void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) = 0;
   // Fills reading_.x_m/z_m and the extras after a forward pass.

@@ -1,5 +1,6 @@
 #include "plant/slider_plant.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -87,13 +88,21 @@ void SliderPlant::Reset() {
   mj_resetData(m(), d());
   d()->qpos[tool_qpos_] = initial_gap_m_;
   last_servo_force_N_ = 0.0;
+  z_from_ = z_to_ = initial_gap_m_;
+  tick_t0_ = 0.0;
   BeforeStep(0.0, 0.0, initial_gap_m_, profile_.start_x_m);
   std::string err;
   if (!ForwardAndRead(profile_.start_x_m, &err))
     throw InputError(model_name() + ": MuJoCo error in the initial state: " + err);
 }
 
-void SliderPlant::BeforeStep(double t_s, double /*x_c_m*/, double z_c_m, double x_path_m) {
+void SliderPlant::BeginTick(Tick k, double /*x_c_m*/, double z_c_m) {
+  z_from_ = z_to_;
+  z_to_ = z_c_m;
+  tick_t0_ = TickTime(k, period_s());
+}
+
+void SliderPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double x_path_m) {
   mjModel* mm = m();
   mjData* dd = d();
   // The workpiece: k_e(t) and the rest height of the plate under the path; the fixture carries
@@ -101,9 +110,12 @@ void SliderPlant::BeforeStep(double t_s, double /*x_c_m*/, double z_c_m, double 
   mm->jnt_stiffness[plate_jnt_] = stiffness_.At(t_s);
   mm->qpos_spring[plate_qpos_] = profile_.HeightAt(x_path_m);
   dd->qfrc_applied[plate_dof_] = plate_weight_N_;
-  // The servo, at the physics rate.
+  // The servo, at the physics rate, on the finely interpolated command.
+  const double s = std::clamp((t_s - tick_t0_) / period_s(), 0.0, 1.0);
+  const double z_t = z_from_ + s * (z_to_ - z_from_);
+  const double z_t_dot = (z_to_ - z_from_) / period_s();
   last_servo_force_N_ =
-      servo_.Force(z_c_m, dd->qpos[tool_qpos_], dd->qvel[tool_dof_], -mm->opt.gravity[2]);
+      servo_.Force(z_t, z_t_dot, dd->qpos[tool_qpos_], dd->qvel[tool_dof_], -mm->opt.gravity[2]);
   dd->ctrl[servo_act_] = last_servo_force_N_;
 }
 

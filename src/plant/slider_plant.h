@@ -14,14 +14,19 @@
 
 namespace fb {
 
+// The position servo of the slide, as an industrial drive does it: the 4 ms command is
+// interpolated linearly over the next period (fine interpolation, one period of delay) and
+// tracked by a PD law with velocity feed-forward and gravity compensation, all computed with
+// the mass m'' the servo believes.
 struct SliderServo {
   double estimated_mass_kg = 0.8;  // m''
   double omega_rad_per_s = 0.0;    // servo natural frequency
   double zeta = 1.0;
-  // Servo force [N] for target z_c and state (z, ż): m'' (ω²(z_c − z) − 2ζω ż + g).
-  double Force(double z_c, double z, double z_dot, double g) const {
-    return estimated_mass_kg * (omega_rad_per_s * omega_rad_per_s * (z_c - z) -
-                                2.0 * zeta * omega_rad_per_s * z_dot + g);
+  // Servo force [N] for target (z_t, ż_t) and state (z, ż):
+  // m'' (ω²(z_t − z) + 2ζω (ż_t − ż) + g).
+  double Force(double z_t, double z_t_dot, double z, double z_dot, double g) const {
+    return estimated_mass_kg * (omega_rad_per_s * omega_rad_per_s * (z_t - z) +
+                                2.0 * zeta * omega_rad_per_s * (z_t_dot - z_dot) + g);
   }
 };
 
@@ -37,6 +42,7 @@ class SliderPlant final : public MujocoPlant {
   std::vector<std::string> EffortNames() const override { return {"servo_force_N"}; }
 
  protected:
+  void BeginTick(Tick k, double x_c_m, double z_c_m) override;
   void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) override;
   void AfterForward(double x_path_m) override;
 
@@ -47,6 +53,8 @@ class SliderPlant final : public MujocoPlant {
   double initial_gap_m_;
   double plate_weight_N_;
   double last_servo_force_N_ = 0.0;
+  // Fine interpolation of the command over the current tick: from z_from_ at t_k to z_to_.
+  double z_from_ = 0.0, z_to_ = 0.0, tick_t0_ = 0.0;
   int tool_qpos_, tool_dof_, plate_qpos_, plate_dof_, plate_jnt_, servo_act_;
   std::vector<std::string> extra_names_;
   std::vector<double> extras_;

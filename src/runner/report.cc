@@ -84,17 +84,24 @@ ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunCont
   for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.values, T))
     ctl[k] = v;
   m["controller"] = ctl;
+  const ForceMetrics truth = ComputeForceMetrics(t, series.Column("f_true_N"), f_d, cfg);
+  // The approach: from the start until the first true contact (all of the contact window when
+  // the tool never touched), where |Δf| is as large as it gets.
+  const Window approach{
+      0.0, std::isfinite(truth.contact.t_contact_s) ? truth.contact.t_contact_s : cfg.contact.t1_s};
   ordered_json windows;
+  windows["approach_s"] = WindowJson(approach);
   windows["contact_s"] = WindowJson(cfg.contact);
   windows["tracking_s"] = WindowJson(cfg.tracking);
   m["windows"] = windows;
-  m["force_true"] = ForceJson(ComputeForceMetrics(t, series.Column("f_true_N"), f_d, cfg));
+  m["force_true"] = ForceJson(truth);
   m["force_measured"] = ForceJson(ComputeForceMetrics(t, series.Column("f_meas_N"), f_d, cfg));
 
   ordered_json tel;
   for (const std::string& name : cx.telemetry_names) {
     const std::vector<double> x = series.Column(name);
     ordered_json w;
+    w["approach"] = StatsJson(StatsOver(t, x, approach));
     w["contact"] = StatsJson(StatsOver(t, x, cfg.contact));
     w["tracking"] = StatsJson(StatsOver(t, x, cfg.tracking));
     tel[name] = w;
