@@ -18,10 +18,10 @@ std::string Label(const Scenario& s) {
   const std::string& t = s.controller.type;
   if (t == "ahi") {
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "ahi σ=%g", s.controller.values.Num("sigma"));
+    std::snprintf(buf, sizeof(buf), "ahi(σ=%g)", s.controller.values.Num("sigma"));
     return buf;
   }
-  if (t == "dahi") return "dahi " + s.controller.values.Choice("mode");
+  if (t == "dahi") return "dahi(" + s.controller.values.Choice("mode") + ")";
   return t;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/errors.h"
 #include "core/ticks.h"
@@ -33,8 +34,11 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
   return id;
 }
 
-MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s)
+MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s, double timestep_s,
+                         int integrator)
     : m_(m), model_name_(std::move(model_name)), period_s_(period_s) {
+  m->opt.timestep = timestep_s;
+  m->opt.integrator = integrator;
   n_sub_ = static_cast<int>(ExactRatio(period_s, m->opt.timestep));
   if (n_sub_ <= 0)
     throw InputError(model_name_ + ": the control period is not a whole number of timesteps");
@@ -125,6 +129,9 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
       }
     }
   }
+  // Invariant: n_sub steps advance the physics by exactly one control period.
+  if (std::fabs(d_->time - TickTime(k + 1, period_s_)) > 1e-9 * (1.0 + d_->time))
+    throw std::logic_error("physics time " + std::to_string(d_->time) + " != t_{k+1}");
   if (!ForwardAndRead(path.x_m + path.speed_m_per_s * period_s_, &r.reason)) {
     r.ok = false;
     r.reason = "MuJoCo error: " + r.reason;

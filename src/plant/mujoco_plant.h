@@ -24,8 +24,10 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
 
 class MujocoPlant : public Plant {
  public:
-  // Takes ownership of m. period_s / m->opt.timestep must be whole (checked at load).
-  MujocoPlant(mjModel* m, std::string model_name, double period_s);
+  // Takes ownership of m and sets its timestep and integrator. period_s / timestep_s must be
+  // whole (the scenario loader checks it).
+  MujocoPlant(mjModel* m, std::string model_name, double period_s, double timestep_s,
+              int integrator);
 
   PlantReading Read() const override { return reading_; }
   AdvanceResult Advance(Tick k, double x_c_m, double z_c_m, const PathState& path) override;

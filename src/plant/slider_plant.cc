@@ -33,13 +33,12 @@ void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
 
 SliderPlant::SliderPlant(const Scenario& s)
     : MujocoPlant(LoadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),
-                  s.period_s()) {
+                  s.period_s(), s.timestep_s(),
+                  IntegratorFromName(s.physics.Choice("integrator"))) {
   const ParamValues& p = s.plant.values;
   const ParamValues& w = s.workpiece.values;
   const std::string& name = model_name();
   mjModel* mm = m();
-  mm->opt.timestep = s.timestep_s();
-  mm->opt.integrator = IntegratorFromName(s.physics.Choice("integrator"));
 
   const int tool_j = RequireId(mm, mjOBJ_JOINT, "tool_z", name);
   plate_jnt_ = RequireId(mm, mjOBJ_JOINT, "plate_z", name);

@@ -1,0 +1,162 @@
+// Control laws against the analytic spring plant (SPEC §11, paper eq. 9, 22, 29, 42).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "control/ahi.h"
+#include "control/dahi.h"
+#include "control/registry.h"
+#include "support/analytic_plant.h"
+
+namespace fb {
+namespace {
+
+constexpr double kT = 0.004;
+
+ParamValues Values(const std::string& type) {
+  return ParamValues::Defaults(FindController(type)->params());
+}
+
+std::unique_ptr<Controller> Make(const std::string& type, const ParamValues& v) {
+  return FindController(type)->make(v, kT);
+}
+
+// HI on a surface moving along its normal at v: the steady error is b_d·v (eq. 22).
+TEST(ControlLaw, HiRampErrorIsBdTimesSpeed) {
+  for (const char* disc : {"explicit", "zoh"}) {
+    ParamValues v = Values("hi");
+    v.SetChoice("discretization", disc);
+    auto hi = Make("hi", v);
+    const double speed = 0.002;  // [m/s], towards the tool
+    test::SpringWorld w{4000.0, [&](double t) { return speed * t; }};
+    const double err = test::RunAnalytic(*hi, w, 30.0, 0.0, kT, 5000);
+    const double expected = 200.0 * speed;
+    std::printf("HI (%s) ramp %.3f m/s: steady error %.5f N, b_d*v = %.5f N\n", disc, speed, err,
+                expected);
+    EXPECT_NEAR(err, expected, 0.02 * expected);
+  }
+}
+
+// AHI removes the ramp error: the integral term ρ carries b_d·v.
+TEST(ControlLaw, AhiRampErrorGoesToZero) {
+  ParamValues v = Values("ahi");
+  v.SetNum("sigma", 0.05);
+  auto ahi = Make("ahi", v);
+  const double speed = 0.002;
+  test::SpringWorld w{4000.0, [&](double t) { return speed * t; }};
+  const double err = test::RunAnalytic(*ahi, w, 30.0, 0.0, kT, 5000);
+  std::printf("AHI sigma=0.05 ramp: steady error %.3e N (HI would give %.3f N)\n", err,
+              200.0 * speed);
+  EXPECT_LT(std::fabs(err), 0.01 * 200.0 * speed);
+}
+
+// With k_d != 0 on a static surface: Δf = k_d/(k_d+k_e)·[k_e(z_e − z_d) − f_d] (eq. 9).
+TEST(ControlLaw, StiffnessTermSteadyErrorMatchesEq9) {
+  const double k_e = 4000.0, k_d = 1000.0, z_e = 0.01, z_d = 0.0, f_d = 30.0;
+  ParamValues v = Values("hi");
+  v.SetNum("k_d_N_per_m", k_d);
+  auto hi = Make("hi", v);
+  test::SpringWorld w{k_e, [&](double) { return z_e; }};
+  const double err = test::RunAnalytic(*hi, w, f_d, z_d, kT, 5000);
+  const double expected = k_d / (k_d + k_e) * (k_e * (z_e - z_d) - f_d);
+  std::printf("HI k_d=%.0f: steady error %.5f N, eq. 9 gives %.5f N\n", k_d, err, expected);
+  EXPECT_NEAR(err, expected, 0.01 * std::fabs(expected));
+}
+
+TEST(ControlLaw, HiReachesDesiredForceOnStaticSurface) {
+  auto hi = Make("hi", Values("hi"));
+  test::SpringWorld w{4000.0, [](double) { return -0.005; }};  // 5 mm below the start
+  double f = 0.0;
+  const double err = test::RunAnalytic(*hi, w, 30.0, 0.0, kT, 2000, &f);
+  EXPECT_NEAR(f, 30.0, 1e-6);
+  EXPECT_NEAR(err, 0.0, 1e-6);
+}
+
+// Too little force drives e down, so the tool presses harder (SPEC §3 sign check).
+TEST(ControlLaw, TooLittleForceMovesTheToolDown) {
+  auto hi = Make("hi", Values("hi"));
+  ControlInput in;
+  in.f_e_N = 0.0;
+  in.f_d_N = 30.0;
+  in.z_d_m = 0.1;
+  const ControlOutput out = hi->Update(in);
+  EXPECT_LT(out.z_c_m, 0.1);
+  EXPECT_EQ(out.x_c_m, 0.0);
+}
+
+TEST(ControlLaw, DahiSigmaStaysInRangeAndFallsWithError) {
+  for (bool exp_mode : {false, true}) {
+    DahiParams p;
+    p.exp_mode = exp_mode;
+    p.alpha_per_N = exp_mode ? 0.2 : 20.0;
+    p.beta_s_per_N = 0.03;
+    p.u = exp_mode ? 2.25 : 20.0;
+    p.sigma_max = 0.05;
+    double prev = 1.0;
+    for (double df = 0.0; df <= 1000.0; df = df * 1.5 + 0.01) {
+      for (double sign : {-1.0, 1.0}) {
+        const double s = DahiSigma(p, sign * df, 0.0);
+        EXPECT_GE(s, 0.0);
+        EXPECT_LE(s, p.sigma_max);
+        EXPECT_LE(s, prev + 1e-15) << "σ must not grow with |Δf| (" << df << ")";
+      }
+      prev = DahiSigma(p, df, 0.0);
+    }
+    EXPECT_LT(DahiSigma(p, 30.0, 0.0), 0.2 * DahiSigma(p, 0.1, 0.0));
+    EXPECT_LT(DahiSigma(p, 0.1, 600.0), DahiSigma(p, 0.1, 0.0));  // |Δf'| lowers σ too
+    // Every input, even inf and NaN, gives a finite σ in range.
+    for (double bad : {double(INFINITY), -double(INFINITY), double(NAN), 1e308}) {
+      const double s = DahiSigma(p, bad, bad);
+      EXPECT_TRUE(std::isfinite(s));
+      EXPECT_GE(s, 0.0);
+      EXPECT_LE(s, p.sigma_max);
+    }
+  }
+}
+
+TEST(ControlLaw, DahiSigmaMatchesEq29) {
+  DahiParams p{false, 2.0, 0.5, 3.0, 1.0};
+  EXPECT_DOUBLE_EQ(DahiSigma(p, -1.5, 4.0), 1.0 / (2.0 * 1.5 + 0.5 * 4.0 + 3.0));
+  p.exp_mode = true;
+  EXPECT_DOUBLE_EQ(DahiSigma(p, 0.5, -0.2), 1.0 / (std::exp(1.0) + std::exp(0.1) + 3.0));
+  p.sigma_max = 0.1;
+  EXPECT_DOUBLE_EQ(DahiSigma(p, 0.0, 0.0), 0.1);  // capped
+}
+
+TEST(ControlLaw, StabilityBoundOfEq42) {
+  EXPECT_NEAR(SigmaStabilityBound(1.0, 200.0, kT), 0.8 / 1.8, 1e-15);
+  ParamValues v = Values("ahi");
+  v.SetNum("sigma", 0.9);
+  const std::string err = CheckAhi(v, kT);
+  EXPECT_NE(err.find("sigma: 0.9 breaks the stability bound 0 < σ < 0.444"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("b_d=200"), std::string::npos) << err;
+  v.SetNum("allow_unstable", 1.0);
+  EXPECT_EQ(CheckAhi(v, kT), "");
+  v.SetNum("allow_unstable", 0.0);
+  v.SetNum("sigma", 0.4);
+  EXPECT_EQ(CheckAhi(v, kT), "");
+}
+
+TEST(ControlLaw, ExplicitEulerLimitIsRejected) {
+  ParamValues v = Values("hi");
+  v.SetNum("b_d_N_s_per_m", 500.0);  // b_d T / m_d = 2.0
+  EXPECT_NE(CheckImpedance(v, kT).find("explicit-Euler limit"), std::string::npos);
+  v.SetChoice("discretization", "zoh");
+  EXPECT_EQ(CheckImpedance(v, kT), "");
+}
+
+// The paper's experiment values (b_d T / m_d = 1.8) are stable in the explicit form.
+TEST(ControlLaw, PaperExperimentValuesConverge) {
+  ParamValues v = Values("hi");
+  v.SetNum("b_d_N_s_per_m", 450.0);
+  auto hi = Make("hi", v);
+  test::SpringWorld w{500.0, [](double) { return -0.002; }};
+  double f = 0.0;
+  test::RunAnalytic(*hi, w, 3.0, 0.0, kT, 20000, &f);
+  EXPECT_NEAR(f, 3.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace fb
