@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/reference.h"
 #include "control/registry.h"
 #include "core/errors.h"
 #include "plant/model_files.h"
@@ -54,11 +55,19 @@ void ListScenarios(const std::string& root) {
 
 void AddListCommand(CLI::App& app, int* exit_code) {
   auto dir = std::make_shared<std::string>("scenarios");
+  auto markdown = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("list",
                                      "List scenarios, controllers and their parameters, presets, "
                                      "models");
   cmd->add_option("--scenarios", *dir, "folder searched for scenario files")->capture_default_str();
-  cmd->callback([dir, exit_code] {
+  cmd->add_flag("--markdown", *markdown,
+                "print the scenario reference (every section, key, default, range) as Markdown");
+  cmd->callback([dir, markdown, exit_code] {
+    if (*markdown) {
+      PrintScenarioReference(stdout);
+      *exit_code = kExitOk;
+      return;
+    }
     ListScenarios(*dir);
     std::printf("\ncontrollers (/control/controller/type):\n");
     for (const ControllerEntry& e : ControllerRegistry()) {

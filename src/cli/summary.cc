@@ -18,7 +18,7 @@ std::string Label(const Scenario& s) {
   const std::string& t = s.controller.type;
   if (t == "ahi") {
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "ahi(σ=%g)", s.controller.values.Num("sigma"));
+    std::snprintf(buf, sizeof(buf), "ahi(%g)", s.controller.values.Num("sigma"));
     return buf;
   }
   if (t == "dahi") return "dahi(" + s.controller.values.Choice("mode") + ")";
@@ -36,18 +36,18 @@ SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& m) {
   r.rise_time_s = Get(m, {"force_true", "contact", "rise_time_s"});
   r.rmse_N = Get(m, {"force_true", "tracking", "rmse_N"});
   r.max_abs_err_N = Get(m, {"force_true", "tracking", "max_abs_err_N"});
-  r.sigma_contact_mean = Get(m, {"telemetry", "sigma", "contact", "mean"});
+  r.sigma_approach_mean = Get(m, {"telemetry", "sigma", "approach", "mean"});
   r.sigma_tracking_mean = Get(m, {"telemetry", "sigma", "tracking", "mean"});
   return r;
 }
 
 void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out) {
   std::fprintf(out, "%-32s %-14s %-10s %10s %8s %9s %9s %9s %9s\n", "run", "controller", "outcome",
-               "overshoot%", "rise_s", "rmse_N", "maxerr_N", "σ_contact", "σ_track");
+               "overshoot%", "rise_s", "rmse_N", "maxerr_N", "sig_appr", "sig_track");
   for (const SummaryRow& r : rows)
     std::fprintf(out, "%-32s %-14s %-10s %10.2f %8.3f %9.4f %9.4f %9.5f %9.5f\n", r.name.c_str(),
                  r.controller.c_str(), r.outcome.c_str(), r.overshoot_pct, r.rise_time_s, r.rmse_N,
-                 r.max_abs_err_N, r.sigma_contact_mean, r.sigma_tracking_mean);
+                 r.max_abs_err_N, r.sigma_approach_mean, r.sigma_tracking_mean);
 }
 
 }  // namespace fb

@@ -1,4 +1,5 @@
-// The summary table printed after runs: one row per run, headline metrics of the true force.
+// The summary table printed after runs: one row per run, headline metrics of the true force
+// and the mean σ during the approach and the tracking window.
 #pragma once
 
 #include <cstdio>
@@ -12,7 +13,8 @@ namespace fb {
 
 struct SummaryRow {
   std::string name, controller, outcome;
-  double overshoot_pct, rise_time_s, rmse_N, max_abs_err_N, sigma_contact_mean, sigma_tracking_mean;
+  double overshoot_pct, rise_time_s, rmse_N, max_abs_err_N, sigma_approach_mean,
+      sigma_tracking_mean;
 };
 
 SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& metrics);
