@@ -123,8 +123,13 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
     for (int j = 0; j < m_->nv; ++j) {
       if (!(std::fabs(d_->qvel[j]) < kMaxSpeed)) {
         r.ok = false;
-        r.reason = std::string("joint velocity ") + std::to_string(d_->qvel[j]) +
-                   " exceeds the sanity bound " + std::to_string(kMaxSpeed);
+        const char* joint = mj_id2name(m_.get(), mjOBJ_JOINT, m_->dof_jntid[j]);
+        char buf[200];
+        std::snprintf(buf, sizeof(buf),
+                      "joint %s moves at %.4g (m/s or rad/s), beyond the "
+                      "sanity bound %g",
+                      joint ? joint : "?", d_->qvel[j], kMaxSpeed);
+        r.reason = buf;
         return r;
       }
     }
