@@ -3,8 +3,8 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -233,15 +233,19 @@ ControllerSection ReadController(const Context& cx, const json& control, double 
   return c;
 }
 
-const std::regex& NamePattern() {
-  static const std::regex kRe("[A-Za-z0-9][A-Za-z0-9._-]{0,99}");
-  return kRe;
+// 1-100 characters of A-Z a-z 0-9 . _ -, starting with a letter or digit: safe as a folder name.
+bool IsValidName(const std::string& s) {
+  if (s.empty() || s.size() > 100 || !std::isalnum(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
+      return false;
+  return true;
 }
 
 std::string ReadName(const Context& cx, const json& j, const std::string& ptr) {
   if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + Describe(j));
   const std::string s = j.get<std::string>();
-  if (!std::regex_match(s, NamePattern()))
+  if (!IsValidName(s))
     cx.Fail(ptr, "\"" + s +
                      "\" is not a valid name; use 1-100 of A-Z a-z 0-9 . _ - "
                      "starting with a letter or digit");
