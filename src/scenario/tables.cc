@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plant/tape_params.h"
+
 namespace fb {
 
 ParamTable PhysicsTable() {
@@ -62,6 +64,40 @@ const std::map<std::string, ParamTable>& PlantTables() {
                        "natural frequency of the PD position servo (high gain)"),
            NumberParam("servo_damping_ratio", 1.0, 0.01, 10.0, "damping ratio of the servo"),
        }},
+      // The 2-DOF planar arm (src/plant/arm_plant.h explains the servo and the friction map).
+      {"arm",
+       {
+           ChoiceParam("model", {"arm.xml"}, "arm.xml",
+                       "MJCF file in models/ (the arm; the workpiece is pasted in at load)"),
+           NumberParam("link1_mass_kg", 3.0, 0.01, 100.0, "mass of link 1 with its motor"),
+           NumberParam("link2_mass_kg", 2.0, 0.01, 100.0, "mass of link 2 with its motor"),
+           NumberParam("tool_mass_kg", 1.0, 0.01, 100.0,
+                       "mass of the tool: flange, sensor and roller (as the slider's tool)"),
+           NumberParam("link1_estimated_mass_kg", 2.4, 0.01, 100.0,
+                       "link 1 mass the servo's gains and gravity compensation believe"),
+           NumberParam("link2_estimated_mass_kg", 1.6, 0.01, 100.0,
+                       "link 2 mass the servo believes (model mismatch, paper §IV-A)"),
+           NumberParam("tool_estimated_mass_kg", 0.8, 0.01, 100.0,
+                       "tool mass the servo believes (the slider's m'' = 0.8 m)"),
+           NonNegativeParam("viscous_friction_N_s_per_m", 1.0,
+                            "c_v of eq. 48 at the tool; joint i gets c_v r_i^2, r_i its "
+                            "distance to the contact point at the start of the path"),
+           NonNegativeParam("coulomb_friction_N", 3.0,
+                            "F_c of eq. 48 at the tool; joint i gets F_c r_i [N m]"),
+           NumberParam("servo_frequency_Hz", 40.0, 0.1, 1000.0,
+                       "natural frequency of each joint's PD servo on its estimated inertia"),
+           NumberParam("servo_damping_ratio", 1.0, 0.01, 10.0, "damping ratio of the servos"),
+           ChoiceParam("servo_gains", {"per_joint", "inertia_matrix"}, "per_joint",
+                       "per_joint: K_ii = M''_ii ω² (decentralised drives); inertia_matrix: "
+                       "K = ω² M'' (the slider's servo in every direction)"),
+           NumberParam("elbow_margin_rad", 0.2, 0.0, 1.5,
+                       "least angle between the elbow and its stretched or folded singularity"),
+           NumberParam("max_tool_tilt_rad", 0.35, 0.0, 1.5,
+                       "largest tilt of the tool from the vertical (it follows the links)"),
+           NonNegativeParam("reach_margin_m", 0.05,
+                            "band above and below the expected command heights that must be "
+                            "reachable along the whole path (checked when the plant is built)"),
+       }},
   };
   return kTables;
 }
@@ -84,11 +120,18 @@ const std::map<std::string, ParamTable>& WorkpieceTables() {
            NumberParam("slope_grade", 0.1, -1.0, 1.0, "rise of the slope per metre of path"),
            NumberParam("sine_amplitude_m", 0.003, 0.0, 0.1, "amplitude of the sine profile"),
            NumberParam("sine_wavelength_m", 0.1, 1e-3, 100.0, "wavelength of the sine profile"),
+           NumberParam("profile_segment_m", 0.001, 1e-4, 0.1,
+                       "arm: length of the flat boxes the sine plate is built of (chord error "
+                       "A (2π/λ)² s² / 8)"),
+           NumberParam("plate_overhang_m", 0.05, 0.0, 1.0,
+                       "arm: how far the plate reaches beyond both ends of the path"),
            NumberParam("contact_timeconst_s", 0.002, 1e-5, 1.0,
                        "MuJoCo solref time constant of the roller-plate contact; >= 2 timestep_s"),
            NumberParam("contact_impedance", 0.99, 0.5, 0.9999,
                        "MuJoCo solimp d of the roller-plate contact (stiffer towards 1)"),
        }},
+      // The steel tape of paper §V; declared next to its model in src/plant/tape_params.h.
+      {"tape", TapeParamTable()},
   };
   return kTables;
 }

@@ -1,0 +1,147 @@
+#include "plant/arm_workpiece.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.h"
+#include "plant/mujoco_plant.h"
+
+namespace fb {
+namespace {
+
+// Shortest text that reads back as the same double.
+std::string F(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// Half thickness and half width of the plate [m]; the roller is 0.07 m long with its caps.
+constexpr double kPlateHalfThickness_m = 0.01;
+constexpr double kPlateHalfWidth_m = 0.04;
+
+void Insert(std::string* host, const std::string& before_tag, std::size_t at,
+            const std::string& text) {
+  if (at == std::string::npos)
+    throw InputError("cannot merge the workpiece: the arm model has no " + before_tag);
+  host->insert(at, text);
+}
+
+}  // namespace
+
+void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
+  auto in_subtree = [&](int b) {
+    for (int p = b; p > 0; p = m->body_parentid[p])
+      if (p == body) return true;
+    return false;
+  };
+  double total = 0.0;
+  for (int b = 0; b < m->nbody; ++b)
+    if (in_subtree(b)) total += m->body_mass[b];
+  const double scale = mass_kg / total;
+  for (int b = 0; b < m->nbody; ++b)
+    if (in_subtree(b)) {
+      m->body_mass[b] *= scale;
+      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= scale;
+    }
+}
+
+std::string MergeFragment(std::string host, const MjcfFragment& f) {
+  if (!f.worldbody.empty()) Insert(&host, "</worldbody>", host.find("</worldbody>"), f.worldbody);
+  if (!f.defaults.empty()) Insert(&host, "</default>", host.rfind("</default>"), f.defaults);
+  const std::pair<const char*, const std::string*> sections[] = {
+      {"asset", &f.asset},       {"contact", &f.contact},   {"tendon", &f.tendon},
+      {"equality", &f.equality}, {"actuator", &f.actuator}, {"sensor", &f.sensor}};
+  for (const auto& [tag, text] : sections) {
+    if (text->empty()) continue;
+    const std::string close = std::string("</") + tag + ">";
+    const std::size_t at = host.find(close);
+    if (at != std::string::npos)
+      host.insert(at, *text);
+    else
+      Insert(&host, "</mujoco>", host.rfind("</mujoco>"),
+             std::string("  <") + tag + ">\n" + *text + "  " + close + "\n");
+  }
+  return host;
+}
+
+SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.values) {
+  const ParamValues& t = s.task;
+  stiffness_ = SpringStiffnessFrom(w_);
+  profile_ = SurfaceProfileFrom(w_, t.Num("path_start_x_m"));
+  const double x0 = t.Num("path_start_x_m");
+  const double travel =
+      t.Num("path_speed_m_per_s") * std::max(0.0, t.Num("duration_s") - t.Num("tracking_start_s"));
+  const double x_lo = std::min(x0, x0 + travel) - w_.Num("plate_overhang_m");
+  const double x_hi = std::max(x0, x0 + travel) + w_.Num("plate_overhang_m");
+  const int n =
+      profile_.type == ProfileType::kSine
+          ? std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / w_.Num("profile_segment_m"))))
+          : 1;
+
+  std::ostringstream wb, c;
+  double z_min = 0.0;
+  wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.Choice("profile") << ", " << n
+     << " segment(s) from x = " << F(x_lo) << " to " << F(x_hi) << " m -->\n"
+     << "    <body name=\"plate\" pos=\"0 0 0\">\n"
+     << "      <joint name=\"plate_z\" type=\"slide\" axis=\"0 0 1\" stiffness=\""
+     << F(stiffness_.At(0.0)) << "\" damping=\"" << F(w_.Num("plate_damping_N_s_per_m"))
+     << "\"/>\n";
+  for (int i = 0; i < n; ++i) {
+    // Segment i is the chord from (xa, ha) to (xb, hb); the box hangs below it.
+    const double xa = x_lo + (x_hi - x_lo) * i / n, xb = x_lo + (x_hi - x_lo) * (i + 1) / n;
+    const double ha = profile_.HeightAt(xa), hb = profile_.HeightAt(xb);
+    const double len = std::hypot(xb - xa, hb - ha);
+    const double ux = (xb - xa) / len, uz = (hb - ha) / len;
+    const double cx = 0.5 * (xa + xb) + kPlateHalfThickness_m * uz;
+    const double cz = 0.5 * (ha + hb) - kPlateHalfThickness_m * ux;
+    z_min = std::min(z_min, std::min(ha, hb));
+    const std::string name = "plate_seg" + std::to_string(i);
+    wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << F(cx) << " 0 " << F(cz)
+       << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
+       << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+    c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name
+      << "\" condim=\"1\" solref=\"" << F(w_.Num("contact_timeconst_s")) << " 1\" solimp=\""
+      << F(w_.Num("contact_impedance")) << " " << F(w_.Num("contact_impedance")) << " 0.001\"/>\n";
+    fragment_.surface_geoms.push_back(name);
+  }
+  wb << "    </body>\n";
+  const double x_mid = 0.5 * (x_lo + x_hi);
+  wb << "    <geom name=\"plate_mount\" type=\"cylinder\" fromto=\"" << F(x_mid) << " 0 -0.4 "
+     << F(x_mid) << " 0 " << F(z_min - 2.5 * kPlateHalfThickness_m)
+     << "\" size=\"0.008\" material=\"steel\"/>\n";
+  fragment_.worldbody = wb.str();
+  fragment_.contact = c.str();
+  fragment_.asset = "    <material name=\"plate\" rgba=\"0.85 0.55 0.25 1\"/>\n";
+  fragment_.bodies = {"plate"};
+  extra_names_ = {"plate_z_m", "surface_z_m", "k_e_N_per_m"};
+}
+
+void SpringPlate::Bind(mjModel* m, const std::string& model_name) {
+  plate_body_ = RequireId(m, mjOBJ_BODY, "plate", model_name);
+  plate_jnt_ = RequireId(m, mjOBJ_JOINT, "plate_z", model_name);
+  plate_qpos_ = m->jnt_qposadr[plate_jnt_];
+  plate_dof_ = m->jnt_dofadr[plate_jnt_];
+  SetSubtreeMass(m, plate_body_, w_.Num("plate_mass_kg"));
+}
+
+void SpringPlate::BeforeStep(mjModel* m, mjData* d, double t_s) const {
+  m->jnt_stiffness[plate_jnt_] = stiffness_.At(t_s);
+  d->qfrc_applied[plate_dof_] = m->body_subtreemass[plate_body_] * (-m->opt.gravity[2]);
+}
+
+void SpringPlate::SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const {
+  const double k_min = stiffness_.mean_N_per_m - stiffness_.amplitude_N_per_m;
+  *hi_m = profile_.HeightAt(x_m);
+  *lo_m = *hi_m - force_N / k_min;
+}
+
+void SpringPlate::Extras(const mjModel* m, const mjData* d, double x_m, double* out) const {
+  out[0] = d->qpos[plate_qpos_];
+  out[1] = profile_.HeightAt(x_m) + d->qpos[plate_qpos_];
+  out[2] = m->jnt_stiffness[plate_jnt_];
+}
+
+}  // namespace fb

@@ -1,0 +1,160 @@
+// Parameters of the deformable steel-tape workpiece (SPEC §4, paper §V): geometry and material
+// of the strip, its discretisation into hinged rigid segments, the far-end support and the
+// linear stage that can carry it, and the roller-tape contact. SI units throughout.
+//
+// Frames (world): the tape lies along +x from its clamped (near) end at x = clamp_x_m, its
+// width along y centred on y = 0, its thickness along z; at rest (straight, before gravity sag)
+// the top surface is at z = top_z_m. The far end is at x = clamp_x_m + length_m.
+//
+// TapeParamTable() is header-only so that the scenario layer can declare /workpiece "tape"
+// without linking the MuJoCo plant library; it depends on core/params.h only.
+#pragma once
+
+#include <string>
+
+#include "core/params.h"
+
+namespace fb {
+
+enum class TapeSupport { kClamped, kElastic, kMovingElastic };
+enum class StageProfile { kNone, kSine, kTriangle };
+
+// The linear stage that carries the far-end spring's base (support = moving_elastic).
+struct TapeStageMotion {
+  StageProfile profile = StageProfile::kSine;
+  double amplitude_m = 0.005;  // peak displacement of the stage from its rest height
+  double frequency_Hz = 0.1;   // cycles per second of the periodic motion
+  double start_s = 0.0;        // the stage rests until this time, then starts at phase 0
+  // Height of the stage above its rest position at time t [m]; 0 before start_s. Sine:
+  // A sin(2π f τ); triangle: a triangle wave of peak A rising from 0 at τ = 0 (τ = t − start_s).
+  double HeightAt(double t_s) const;
+};
+
+struct TapeParams {
+  // The strip (paper §V: 500 × 20 × 1 mm steel).
+  double length_m = 0.5;
+  double width_m = 0.02;
+  double thickness_m = 0.001;
+  double youngs_modulus_Pa = 200e9;
+  double density_kg_per_m3 = 7850.0;
+  // Structural damping as the damping ratio of the first clamped-free bending mode. Every hinge
+  // gets damping c = β k (stiffness-proportional, β = 2 ζ / ω₁ of the analytic cantilever).
+  double damping_ratio = 0.02;
+
+  // Discretisation: N rigid box segments, hinges about y between them with stiffness EI/ℓ (the
+  // clamp hinges 2EI/ℓ), each hinge with a small armature that keeps a stiff roller contact on
+  // the light segments from chattering at 0.25-1 ms steps (see the table row for its cost).
+  int segments = 40;
+  double hinge_armature_kg_m2 = 1e-4;
+
+  // The far end.
+  TapeSupport support = TapeSupport::kClamped;
+  double support_stiffness_N_per_m = 300.0;  // the vertical spring (elastic supports)
+  double support_damping_N_s_per_m = 0.5;    // its viscous damping
+  double support_spring_length_m = 0.1;      // its rest length; its base sits this far below
+  TapeStageMotion stage;                     // moving_elastic only
+  double clamp_timeconst_s = 0.002;          // far clamp weld solref (support = clamped)
+
+  // Placement (world frame, see the file comment).
+  double clamp_x_m = -0.25;
+  double top_z_m = 0.0;
+
+  // Roller-tape contact.
+  double contact_timeconst_s = 0.002;
+  double contact_impedance = 0.99;
+  double contact_friction = 0.3;
+
+  // Derived quantities.
+  double SecondMomentOfArea_m4() const {
+    return width_m * thickness_m * thickness_m * thickness_m / 12.0;
+  }
+  double BendingStiffness_N_m2() const { return youngs_modulus_Pa * SecondMomentOfArea_m4(); }
+  double MassPerLength_kg_per_m() const { return density_kg_per_m3 * width_m * thickness_m; }
+  double SegmentLength_m() const { return length_m / segments; }
+  // Interior hinge stiffness EI/ℓ [N·m/rad]; the clamp hinges get twice this.
+  double HingeStiffness_N_m_per_rad() const { return BendingStiffness_N_m2() / SegmentLength_m(); }
+  // First bending angular frequency of the clamped-free strip (Euler-Bernoulli) [rad/s].
+  double CantileverOmega1_rad_per_s() const;
+  // β of the stiffness-proportional damping [s]: hinge damping = β × hinge stiffness.
+  double StiffnessDampingCoefficient_s() const;
+};
+
+// Upper bound on segments: Debian's tinyxml2 refuses XML nested deeper than about 96 elements,
+// and the chain is one nested body per segment.
+constexpr int kMaxTapeSegments = 80;
+
+// The /workpiece "tape" declaration rows (names carry units; defaults are TapeParams's).
+inline ParamTable TapeParamTable() {
+  const TapeParams d;
+  return {
+      NumberParam("length_m", d.length_m, 0.01, 10.0,
+                  "free length L of the strip between the clamped end and the far end"),
+      NumberParam("width_m", d.width_m, 1e-4, 1.0, "width b of the strip (along y)"),
+      NumberParam("thickness_m", d.thickness_m, 1e-5, 0.1,
+                  "thickness h of the strip (along z); I = b h^3 / 12"),
+      NumberParam("youngs_modulus_Pa", d.youngs_modulus_Pa, 1e6, 1e13,
+                  "Young's modulus E of the strip material (steel 200e9)"),
+      NumberParam("density_kg_per_m3", d.density_kg_per_m3, 1.0, 1e5,
+                  "density rho of the strip material (steel 7850)"),
+      NumberParam("damping_ratio", d.damping_ratio, 0.0, 0.2,
+                  "structural damping: damping ratio of the first clamped-free bending mode; hinge "
+                  "damping = (2 zeta / omega_1) x hinge stiffness (stiffness-proportional). Above "
+                  "0.2 a stiff roller contact chatters at 1 ms steps; RK4 (explicit damping) needs "
+                  "<= 0.02 at N = 80 and 1 ms"),
+      IntegerParam("segments", d.segments, 4, kMaxTapeSegments,
+                   "number N of rigid segments of the hinged chain; stiffness error falls as 1/N^2 "
+                   "(40: the SPEC 4 cases within 0.6 %, a load 0.1 m from a clamp 1.3 %; see "
+                   "scripts/tape_convergence.sh)"),
+      NonNegativeParam("hinge_armature_kg_m2", d.hinge_armature_kg_m2,
+                       "rotor inertia added to every hinge, a numerical regulariser: without it "
+                       "the light segments chatter under the roller. 1e-4 keeps the contact clean "
+                       "for N <= 80 at 0.25-1 ms steps; it lowers the cantilever's bending "
+                       "frequencies f1/f2/f3 by 0.1/3/18 % at N = 40. 2e-5 (0.7/4.6 % on f2/f3) "
+                       "suffices when contact_timeconst_s >= 4 timestep_s"),
+      ChoiceParam("support", {"clamped", "elastic", "moving_elastic"}, "clamped",
+                  "far end: clamped (experiment 1; the jaw lets the tape slide axially, so bending "
+                  "is pure), on a vertical spring (experiment 2), or on a spring whose base rides "
+                  "a linear stage (experiment 3)"),
+      NumberParam(
+          "support_stiffness_N_per_m", d.support_stiffness_N_per_m, 0.0, 1e7,
+          "stiffness k_s of the far-end vertical spring (elastic supports; 0 leaves the far "
+          "end free, a cantilever). The paper gives no value; 300 N/m is comparable to the "
+          "clamped tape's 512 N/m"),
+      NonNegativeParam("support_damping_N_s_per_m", d.support_damping_N_s_per_m,
+                       "viscous damping of the far-end spring (elastic supports)"),
+      NumberParam("support_spring_length_m", d.support_spring_length_m, 0.01, 10.0,
+                  "rest length of the far-end spring; its base sits this far below the tape's "
+                  "neutral axis"),
+      ChoiceParam("stage_profile", {"none", "sine", "triangle"}, "sine",
+                  "motion of the stage carrying the spring base (moving_elastic): none, sine, or "
+                  "triangle wave (the paper gives no profile; a slow sine is the default)"),
+      NumberParam("stage_amplitude_m", d.stage.amplitude_m, 0.0, 0.1,
+                  "peak vertical displacement of the stage from its rest height"),
+      NumberParam("stage_frequency_Hz", d.stage.frequency_Hz, 0.0, 100.0,
+                  "frequency of the stage motion"),
+      NonNegativeParam("stage_start_s", d.stage.start_s,
+                       "time at which the stage starts moving (at phase 0, rising)"),
+      NumberParam("clamp_timeconst_s", d.clamp_timeconst_s, 1e-5, 1.0,
+                  "MuJoCo solref time constant of the far clamp's weld (support = clamped); >= 2 "
+                  "timestep_s. The weld holds a 1 kg jaw, so even 0.02 s softens the clamped "
+                  "tape by < 0.01 %"),
+      NumberParam("clamp_x_m", d.clamp_x_m, -10.0, 10.0,
+                  "world x of the clamped (near) end; the tape extends along +x"),
+      NumberParam("top_z_m", d.top_z_m, -10.0, 10.0,
+                  "world z of the tape's top surface at rest (straight, before gravity sag)"),
+      NumberParam("contact_timeconst_s", d.contact_timeconst_s, 1e-5, 1.0,
+                  "MuJoCo solref time constant of the roller-tape contacts; >= 2 timestep_s"),
+      NumberParam("contact_impedance", d.contact_impedance, 0.5, 0.9999,
+                  "MuJoCo solimp d of the roller-tape contacts (stiffer towards 1)"),
+      NonNegativeParam("contact_friction", d.contact_friction,
+                       "sliding friction coefficient of the roller on the tape"),
+  };
+}
+
+// TapeParams from values validated against TapeParamTable().
+TapeParams TapeParamsFrom(const ParamValues& values);
+
+TapeSupport ParseTapeSupport(const std::string& name);    // "clamped" | "elastic" | ...
+StageProfile ParseStageProfile(const std::string& name);  // "none" | "sine" | "triangle"
+
+}  // namespace fb
