@@ -91,3 +91,9 @@ if(FB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (Google Benchmark), built when the library is installed: build/bench/render_bench.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -16,9 +16,11 @@
 
   <visual>
     <global offwidth="1280" offheight="960"/>
-    <quality shadowsize="0"/>
-    <map force="0.005"/>
-    <scale forcewidth="0.02" contactwidth="0.03" contactheight="0.01"/>
+    <!-- As in slider.xml: no multisampling (software GL), visible contact points and arrows. -->
+    <quality shadowsize="0" offsamples="0"/>
+    <map force="0.003"/>
+    <scale forcewidth="0.1" contactwidth="0.25" contactheight="0.05"/>
+    <rgba contactpoint="0.1 0.9 0.2 1" contactforce="0.95 0.1 0.1 1"/>
   </visual>
 
   <asset>
@@ -30,7 +32,8 @@
     <material name="motor" rgba="0.3 0.3 0.35 1"/>
     <material name="tool" rgba="0.2 0.45 0.8 1"/>
     <material name="sensor" rgba="0.9 0.8 0.2 1"/>
-    <material name="roller" rgba="0.15 0.15 0.15 1"/>
+    <!-- Half transparent: MuJoCo draws the contact force arrows inside the roller. -->
+    <material name="roller" rgba="0.15 0.15 0.15 0.5"/>
   </asset>
 
   <default>

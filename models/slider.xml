@@ -10,9 +10,14 @@
 
   <visual>
     <global offwidth="1280" offheight="960"/>
-    <quality shadowsize="0"/>
-    <map force="0.005"/>
-    <scale forcewidth="0.02" contactwidth="0.03" contactheight="0.01"/>
+    <!-- Off-screen frames (forcebench run --frames) render on llvmpipe, a software GL: no
+         multisampling halves the time per frame (bench/render_bench BM_RenderFrame). -->
+    <quality shadowsize="0" offsamples="0"/>
+    <!-- Contact force arrows: length force * map.force / meanmass (30 N -> about 8 cm), widths
+         in units of meansize; colours that stand out from the plate. -->
+    <map force="0.001"/>
+    <scale forcewidth="0.1" contactwidth="0.25" contactheight="0.05"/>
+    <rgba contactpoint="0.1 0.9 0.2 1" contactforce="0.95 0.1 0.1 1"/>
   </visual>
 
   <asset>
@@ -23,7 +28,8 @@
     <material name="plate" rgba="0.85 0.55 0.25 1"/>
     <material name="tool" rgba="0.2 0.45 0.8 1"/>
     <material name="sensor" rgba="0.9 0.8 0.2 1"/>
-    <material name="roller" rgba="0.15 0.15 0.15 1"/>
+    <!-- Half transparent: MuJoCo draws the contact force arrows inside the roller. -->
+    <material name="roller" rgba="0.15 0.15 0.15 0.5"/>
   </asset>
 
   <default>
@@ -33,8 +39,10 @@
   <worldbody>
     <light name="key" pos="0.3 -0.6 0.8" dir="-0.3 0.6 -0.8" diffuse="0.8 0.8 0.8"/>
     <geom name="floor" type="plane" pos="0 0 -0.12" size="0.4 0.4 0.01" material="grid"/>
-    <camera name="side" pos="0 -0.55 0.08" xyaxes="1 0 0 0 0 1"/>
-    <camera name="contact" pos="0 -0.18 0.01" xyaxes="1 0 0 0 0 1"/>
+    <!-- side: the whole plate, its mount and the tool from the front, a little above; contact: a
+         close-up of the roller on the plate (forcebench run --frames, /outputs/frames_camera). -->
+    <camera name="side" pos="-0.1 -0.36 0.15" xyaxes="0.964 -0.268 0 0.079 0.283 0.956"/>
+    <camera name="contact" pos="-0.09 -0.17 0.06" xyaxes="0.884 -0.468 0 0.113 0.214 0.970"/>
 
     <!-- Spring mount of the plate: k_e(t) is the joint stiffness, the profile its rest height. -->
     <geom name="mount" type="cylinder" fromto="0 0 -0.12 0 0 -0.03" size="0.008" material="steel"/>

@@ -150,6 +150,21 @@ TEST(BadInput, MissingModelFile) {
             std::string::npos);
 }
 
+// What only the model can tell is checked before anything runs: an arm path out of reach.
+TEST(BadInput, UnreachableArmPathIsCaughtByValidate) {
+  for (const std::string verb : {"validate", "run"}) {
+    const std::string out = test::TempDir("reach");
+    const auto r =
+        test::RunCli(verb + " scenarios/arm-sim/plane.json --set /task/path_speed_m_per_s=1" +
+                     (verb == "run" ? " --out '" + out + "/r'" : ""));
+    EXPECT_EQ(r.exit_code, 2) << verb << ": " << r.err;
+    EXPECT_NE(r.err.find("scenarios/arm-sim/plane.json: /task/path_speed_m_per_s: the path"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out + "/r")) << "nothing is written";
+  }
+}
+
 TEST(BadInput, UnknownVerbAndMissingArgument) {
   EXPECT_EQ(test::RunCli("frobnicate").exit_code, 2);
   EXPECT_EQ(test::RunCli("run").exit_code, 2);

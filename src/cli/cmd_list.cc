@@ -15,16 +15,7 @@ namespace {
 
 void PrintTable(const ParamTable& t) {
   for (const ParamSpec& p : t) {
-    std::string def;
-    if (p.kind == ParamKind::kChoice)
-      def = "\"" + p.default_choice + "\"";
-    else if (p.kind == ParamKind::kBool)
-      def = p.default_value != 0 ? "true" : "false";
-    else {
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%g", p.default_value);
-      def = buf;
-    }
+    const std::string def = DefaultText(p);
     std::printf("    %-22s default %-10s %s; %s\n", p.name.c_str(), def.c_str(),
                 p.RangeText().c_str(), p.description.c_str());
   }

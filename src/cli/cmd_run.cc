@@ -18,6 +18,7 @@ struct RunArgs {
   std::vector<std::string> only;
   std::string out = "results";
   bool frames = false;
+  bool video = false;
   bool quiet = false;
 };
 
@@ -32,6 +33,7 @@ int DoRun(const RunArgs& a) {
     RunOptions opt;
     opt.out_dir = a.out;
     opt.frames = a.frames;
+    opt.video = a.video;
     if (tty && !a.quiet) {
       opt.progress = [&](Tick k, Tick n) {
         std::fprintf(stderr, "\r[%zu/%zu] %-40s %3d%%", i + 1, all.size(), s.name.c_str(),
@@ -44,6 +46,8 @@ int DoRun(const RunArgs& a) {
     if (!a.quiet)
       std::fprintf(stderr, "[%zu/%zu] %s: %s (%.2f s wall) -> %s\n", i + 1, all.size(),
                    s.name.c_str(), OutcomeName(r.outcome), r.wall_time_s, r.dir.c_str());
+    for (const std::string& note : r.notes)
+      std::fprintf(stderr, "forcebench: %s: %s\n", s.name.c_str(), note.c_str());
     if (r.outcome != Outcome::kCompleted) {
       std::fprintf(stderr, "forcebench: run %s %s: %s\n", s.name.c_str(), OutcomeName(r.outcome),
                    r.reason.c_str());
@@ -69,6 +73,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", args->out, "folder that receives one sub-folder per run")
       ->capture_default_str();
   cmd->add_flag("--frames", args->frames, "write rendered PNG frames into <run>/frames/");
+  cmd->add_flag("--video", args->video,
+                "also assemble the frames into <run>/video.mp4 (needs ffmpeg on PATH)");
   cmd->add_flag("-q,--quiet", args->quiet, "print only the summary table");
   cmd->callback([args, exit_code] { *exit_code = DoRun(*args); });
 }

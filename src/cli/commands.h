@@ -15,10 +15,11 @@ void AddValidateCommand(CLI::App& app, int* exit_code);
 void AddListCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
-// Expands folders into their *.json files (sorted); keeps files as given.
+// Expands folders into the *.json files below them (sorted); keeps files as given.
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);
 // Loads every scenario of every file with the overrides; throws InputError on the first error.
-// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error.
+// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error. Each
+// scenario's plant is built once to check it.
 std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
                               const std::vector<std::string>& set_args,
                               const std::vector<std::string>& only = {});

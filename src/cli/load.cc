@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "runner/plant_factory.h"
 
 namespace fb {
 
@@ -12,7 +13,7 @@ std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& arg
   for (const std::string& a : args) {
     if (fs::is_directory(a)) {
       std::vector<std::string> files;
-      for (const auto& e : fs::directory_iterator(a))
+      for (const auto& e : fs::recursive_directory_iterator(a))
         if (e.path().extension() == ".json") files.push_back(e.path().string());
       std::sort(files.begin(), files.end());
       if (files.empty()) throw InputError(a + ": the folder holds no .json scenario");
@@ -35,6 +36,9 @@ std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
     all.insert(all.end(), v.begin(), v.end());
   }
   if (all.empty() && !only.empty()) throw InputError("--only: no run matches the given patterns");
+  // Building each plant checks what only the model can tell (reachability of the arm's path,
+  // model files, names), before anything runs or is written.
+  for (const Scenario& s : all) MakePlant(s);
   return all;
 }
 

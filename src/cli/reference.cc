@@ -20,7 +20,8 @@ void Table(std::FILE* out, const ParamTable& t) {
 }  // namespace
 
 std::string DefaultText(const ParamSpec& p) {
-  if (p.kind == ParamKind::kChoice) return "\"" + p.default_choice + "\"";
+  if (p.kind == ParamKind::kChoice || p.kind == ParamKind::kString)
+    return "\"" + p.default_choice + "\"";
   if (p.kind == ParamKind::kBool) return p.default_value != 0 ? "true" : "false";
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.10g", p.default_value);

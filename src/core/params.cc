@@ -23,6 +23,7 @@ std::string ParamSpec::RangeText() const {
     return s;
   }
   if (kind == ParamKind::kBool) return "true or false";
+  if (kind == ParamKind::kString) return "a non-empty name";
   std::string s = (min_exclusive || std::isinf(min)) ? "(" : "[";
   s += Num2Text(min) + ", " + Num2Text(max);
   s += (max_exclusive || std::isinf(max)) ? ")" : "]";
@@ -83,6 +84,15 @@ ParamSpec ChoiceParam(std::string name, std::vector<std::string> choices, std::s
   return p;
 }
 
+ParamSpec StringParam(std::string name, std::string def, std::string desc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::kString;
+  p.default_choice = std::move(def);
+  p.description = std::move(desc);
+  return p;
+}
+
 const ParamSpec* FindParam(const ParamTable& table, const std::string& name) {
   for (const ParamSpec& p : table)
     if (p.name == name) return &p;
@@ -104,7 +114,7 @@ const std::string& ParamValues::Choice(const std::string& name) const {
 ParamValues ParamValues::Defaults(const ParamTable& table) {
   ParamValues v;
   for (const ParamSpec& p : table) {
-    if (p.kind == ParamKind::kChoice)
+    if (p.kind == ParamKind::kChoice || p.kind == ParamKind::kString)
       v.SetChoice(p.name, p.default_choice);
     else
       v.SetNum(p.name, p.default_value);

@@ -10,7 +10,7 @@
 
 namespace fb {
 
-enum class ParamKind { kNumber, kInteger, kBool, kChoice };
+enum class ParamKind { kNumber, kInteger, kBool, kChoice, kString };
 
 struct ParamSpec {
   std::string name;  // JSON key; carries its unit (SPEC §2), e.g. "b_d_N_s_per_m"
@@ -21,7 +21,7 @@ struct ParamSpec {
   bool min_exclusive = false;
   bool max_exclusive = false;
   std::vector<std::string> choices;  // kChoice only
-  std::string default_choice;        // kChoice only
+  std::string default_choice;        // kChoice and kString
   std::string description;
 
   // "[0, 1]", "(0, inf)", "one of: a, b"
@@ -37,6 +37,9 @@ ParamSpec IntegerParam(std::string name, double def, double min, double max, std
 ParamSpec BoolParam(std::string name, bool def, std::string desc);
 ParamSpec ChoiceParam(std::string name, std::vector<std::string> choices, std::string def,
                       std::string desc);
+// Free text (a non-empty name checked later against something only known at run time, e.g.
+// a camera of the model).
+ParamSpec StringParam(std::string name, std::string def, std::string desc);
 
 using ParamTable = std::vector<ParamSpec>;
 
@@ -49,6 +52,7 @@ class ParamValues {
   double Num(const std::string& name) const;
   int Int(const std::string& name) const { return static_cast<int>(Num(name)); }
   bool Bool(const std::string& name) const { return Num(name) != 0.0; }
+  // The value of a choice or string parameter.
   const std::string& Choice(const std::string& name) const;
 
   void SetNum(const std::string& name, double v) { numbers_[name] = v; }

@@ -251,6 +251,7 @@ JointAngles ArmPlant::Joints() const { return {d()->qpos[qpos_[0]], d()->qpos[qp
 
 void ArmPlant::Reset() {
   mj_resetData(m(), d());
+  workpiece_->ResetState(m(), d());
   const IkSolution sol = kin_.Solve(start_x_m_, initial_z_m_);
   d()->qpos[qpos_[0]] = sol.q.q1;
   d()->qpos[qpos_[1]] = sol.q.q2;

@@ -6,17 +6,13 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "plant/model_files.h"
 #include "plant/mujoco_plant.h"
 
 namespace fb {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string F(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
+std::string F(double v) { return MjcfNumber(v); }
 
 // Half thickness and half width of the plate [m]; the roller is 0.07 m long with its caps.
 constexpr double kPlateHalfThickness_m = 0.01;
@@ -30,23 +26,6 @@ void Insert(std::string* host, const std::string& before_tag, std::size_t at,
 }
 
 }  // namespace
-
-void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
-  auto in_subtree = [&](int b) {
-    for (int p = b; p > 0; p = m->body_parentid[p])
-      if (p == body) return true;
-    return false;
-  };
-  double total = 0.0;
-  for (int b = 0; b < m->nbody; ++b)
-    if (in_subtree(b)) total += m->body_mass[b];
-  const double scale = mass_kg / total;
-  for (int b = 0; b < m->nbody; ++b)
-    if (in_subtree(b)) {
-      m->body_mass[b] *= scale;
-      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= scale;
-    }
-}
 
 std::string MergeFragment(std::string host, const MjcfFragment& f) {
   if (!f.worldbody.empty()) Insert(&host, "</worldbody>", host.find("</worldbody>"), f.worldbody);

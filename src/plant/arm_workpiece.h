@@ -26,6 +26,9 @@ class ArmWorkpiece {
   virtual void Bind(mjModel* m, const std::string& model_name) = 0;
   // Before every physics step, at time t [s].
   virtual void BeforeStep(mjModel* m, mjData* d, double t_s) const = 0;
+  // The workpiece's initial state, written into d after mj_resetData (default: the model's
+  // qpos0, which is what mj_resetData leaves).
+  virtual void ResetState(const mjModel* /*m*/, mjData* /*d*/) const {}
 
   // Heights the roller works at above world x, for the load-time reach check [m]: the surface
   // at rest (*hi) and the lowest it is expected to yield to under the force f (*lo).
@@ -78,8 +81,5 @@ class SpringPlate final : public ArmWorkpiece {
 // before the last </default>, every other piece into its section (created before </mujoco>
 // when the host has none).
 std::string MergeFragment(std::string host, const MjcfFragment& f);
-
-// Scales the masses and inertias of body and its descendants so that the subtree weighs mass_kg.
-void SetSubtreeMass(mjModel* m, int body, double mass_kg);
 
 }  // namespace fb

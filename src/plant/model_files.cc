@@ -1,5 +1,6 @@
 #include "plant/model_files.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -22,6 +23,12 @@ mjModel* LoadModelFile(const std::string& file) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return LoadModelFromString(ss.str(), file);
+}
+
+std::string MjcfNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
 }
 
 int IntegratorFromName(const std::string& name) {

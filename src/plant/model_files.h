@@ -13,6 +13,9 @@ std::string ModelsDir();
 // Loads models/<file>; throws InputError naming the path and MuJoCo's message.
 mjModel* LoadModelFile(const std::string& file);
 
+// Text of v that MuJoCo's parser reads back as exactly the same double (%.17g).
+std::string MjcfNumber(double v);
+
 // mjINT_EULER etc. from "Euler" | "RK4" | "implicit".
 int IntegratorFromName(const std::string& name);
 

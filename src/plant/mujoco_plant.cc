@@ -34,6 +34,23 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
   return id;
 }
 
+void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
+  auto in_subtree = [&](int b) {
+    for (int p = b; p > 0; p = m->body_parentid[p])
+      if (p == body) return true;
+    return false;
+  };
+  double total = 0.0;
+  for (int b = 0; b < m->nbody; ++b)
+    if (in_subtree(b)) total += m->body_mass[b];
+  const double scale = mass_kg / total;
+  for (int b = 0; b < m->nbody; ++b)
+    if (in_subtree(b)) {
+      m->body_mass[b] *= scale;
+      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= scale;
+    }
+}
+
 MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s, double timestep_s,
                          int integrator)
     : m_(m), model_name_(std::move(model_name)), period_s_(period_s) {

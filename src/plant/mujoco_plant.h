@@ -22,6 +22,10 @@ struct MjDataDeleter {
 // Id lookups that throw InputError naming the model and the missing element.
 int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string& model_name);
 
+// Scales the masses and inertias of body and its descendants so that the subtree weighs
+// mass_kg (call mj_setConst afterwards).
+void SetSubtreeMass(mjModel* m, int body, double mass_kg);
+
 class MujocoPlant : public Plant {
  public:
   // Takes ownership of m and sets its timestep and integrator. period_s / timestep_s must be

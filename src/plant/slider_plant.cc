@@ -8,28 +8,6 @@
 #include "plant/mujoco_guard.h"
 
 namespace fb {
-namespace {
-
-// Scales the masses and inertias of body and its descendants so the subtree weighs mass_kg.
-void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
-  double total = 0.0;
-  for (int b = 0; b < m->nbody; ++b)
-    for (int p = b; p > 0; p = m->body_parentid[p])
-      if (p == body) {
-        total += m->body_mass[b];
-        break;
-      }
-  const double scale = mass_kg / total;
-  for (int b = 0; b < m->nbody; ++b)
-    for (int p = b; p > 0; p = m->body_parentid[p])
-      if (p == body) {
-        m->body_mass[b] *= scale;
-        for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= scale;
-        break;
-      }
-}
-
-}  // namespace
 
 SliderPlant::SliderPlant(const Scenario& s)
     : MujocoPlant(LoadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),

@@ -6,17 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "plant/model_files.h"
 #include "plant/mujoco_plant.h"
 
 namespace fb {
 namespace {
 
-// Text that reads back as exactly the same double.
-std::string F(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
+std::string F(double v) { return MjcfNumber(v); }
 
 std::string V3(double a, double b, double c) { return F(a) + " " + F(b) + " " + F(c); }
 

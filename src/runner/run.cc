@@ -1,11 +1,15 @@
 #include "runner/run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "control/registry.h"
 #include "core/errors.h"
 #include "plant/mujoco_guard.h"
+#include "record/renderer.h"
 #include "record/result_folder.h"
 #include "runner/plant_factory.h"
 #include "runner/reference.h"
@@ -45,9 +49,60 @@ std::string RunLog(const Scenario& s, const RunResult& r, int substeps,
      << "outcome " << OutcomeName(r.outcome) << " at tick " << r.end_tick;
   if (!r.reason.empty()) os << ": " << r.reason;
   os << "\nwall time " << r.wall_time_s << " s\n";
+  if (r.frames_written > 0) os << "frames written: " << r.frames_written << "\n";
+  for (const std::string& n : r.notes) os << "note: " << n << "\n";
   os << "MuJoCo warnings: " << warnings.size() << "\n";
   for (const std::string& w : warnings) os << "  " << w << "\n";
   return os.str();
+}
+
+// "dahi exp (paper-sim)": the controller as the frame overlay names it.
+std::string ControllerLabel(const Scenario& s) {
+  std::string label = s.controller.type;
+  if (FindParam(FindController(s.controller.type)->params(), "mode"))
+    label += " " + s.controller.values.Choice("mode");
+  if (!s.controller.preset.empty()) label += " (" + s.controller.preset + ")";
+  return label;
+}
+
+// The frame recorder, when frames are asked for and there is a result folder to put them in.
+std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const RunOptions& opt,
+                                                 const Plant& plant, const ResultFolder* folder,
+                                                 Tick ticks) {
+  const ParamValues& o = s.outputs;
+  if (!(opt.frames || opt.video || o.Bool("frames") || o.Bool("video")) || !folder) return nullptr;
+  FrameSettings fs;
+  fs.fps = o.Num("frames_per_s");
+  fs.width_px = o.Int("frames_width_px");
+  fs.height_px = o.Int("frames_height_px");
+  fs.camera = o.Choice("frames_camera");
+  fs.overlay = o.Bool("frames_overlay");
+  fs.contact_forces = o.Bool("frames_contact_forces");
+  fs.controller = ControllerLabel(s);
+  // Encoders beside the simulation thread, leaving it (and llvmpipe) a core.
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  fs.encoder_threads = std::max(1, std::min(2, cores - 1));
+  const std::string model =
+      s.plant.values.Has("model") ? s.plant.values.Choice("model") : s.plant.type + " model";
+  try {
+    return std::make_unique<FrameRecorder>(plant.model(), model, fs, s.period_s(), ticks,
+                                           folder->Path("frames"));
+  } catch (const InputError& e) {
+    throw InputError(s.source + ": " + e.what());  // name the scenario file too
+  }
+}
+
+nlohmann::ordered_json FramesJson(const FrameStats& f, const std::string& video) {
+  nlohmann::ordered_json j;
+  j["frames_written"] = f.frames_written;
+  j["folder"] = "frames";
+  j["video"] = video.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(video);
+  // Timing context: end to end (simulation, rendering, encoding, writing), and per frame.
+  j["end_to_end_frames_per_s"] = f.frames_per_s;
+  j["wall_time_s"] = f.wall_time_s;
+  j["render_s_per_frame"] = f.render_s_per_frame;
+  j["encode_s_per_frame"] = f.encode_s_per_frame;
+  return j;
 }
 
 }  // namespace
@@ -77,6 +132,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
   cols.insert(cols.end(), extra_names.begin(), extra_names.end());
   r.series = Series(cols, static_cast<std::size_t>(ticks));
   std::vector<double> row(cols.size(), 0.0);
+  std::unique_ptr<FrameRecorder> frames = MakeFrameRecorder(s, opt, *plant, folder.get(), ticks);
+  const auto sigma_it = std::find(tel_names.begin(), tel_names.end(), "sigma");
+  const std::ptrdiff_t sigma_col = sigma_it == tel_names.end() ? -1 : sigma_it - tel_names.begin();
 
   ctrl->Reset();
   sensor.Reset();
@@ -116,6 +174,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
     for (std::size_t i = 0; i < extra_names.size(); ++i) *p++ = extra[i];
     r.series.AddRow(row.data());
     r.end_tick = k;
+    // The frame shows the state at t_k (after tick k-1), read only, with this row's values.
+    if (frames && frames->Due(k))
+      frames->Capture(plant->data(), FrameText{t, pr.f_true_N, in.f_d_N,
+                                               sigma_col >= 0 ? tel[sigma_col] : std::nan("")});
 
     if (out.status != ControlStatus::kOk) {
       r.outcome = Outcome::kInvalidOutput;
@@ -136,6 +198,20 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (opt.progress) opt.progress(ticks, ticks);
+  FrameStats frame_stats;
+  std::string video;
+  if (frames) {
+    frame_stats = frames->Finish();
+    r.frames_written = frame_stats.frames_written;
+    if (opt.video || s.outputs.Bool("video")) {
+      const std::string why =
+          AssembleVideo(frame_stats.dir, s.outputs.Num("frames_per_s"), folder->Path("video.mp4"));
+      if (why.empty())
+        video = "video.mp4";
+      else
+        r.notes.push_back(why);
+    }
+  }
 
   RunContext cx;
   cx.outcome = OutcomeName(r.outcome);
@@ -148,6 +224,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
   cx.telemetry_names = tel_names;
   cx.effort_names = plant->EffortNames();
   r.metrics = BuildMetrics(s, r.series, cx);
+  if (frames) r.metrics["context"]["frames"] = FramesJson(frame_stats, video);
 
   if (folder) {
     const std::vector<std::string> warnings = TakeMujocoWarnings();

@@ -4,6 +4,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/ticks.h"
 #include "record/series.h"
@@ -18,6 +19,7 @@ struct RunOptions {
   std::string out_dir = "results";  // the run writes <out_dir>/<scenario name>/
   bool write = true;                // false: simulate and compute metrics only
   bool frames = false;              // render frames (also when /outputs/frames is true)
+  bool video = false;               // frames plus video.mp4 (also when /outputs/video is true)
   // Called now and then with (tick, total ticks); for a progress line.
   std::function<void(Tick, Tick)> progress;
 };
@@ -31,6 +33,8 @@ struct RunResult {
   nlohmann::ordered_json metrics;
   std::string dir;  // the result folder, when written
   double wall_time_s = 0.0;
+  long long frames_written = 0;    // PNG frames in <dir>/frames/
+  std::vector<std::string> notes;  // for the user, e.g. why there is no video
 };
 
 // Runs s. Setup errors (bad model, unwritable folder) throw InputError; a run that diverges

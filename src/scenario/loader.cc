@@ -97,6 +97,11 @@ void ReadTable(const Context& cx, const json& obj, const ParamTable& table, cons
         values->SetChoice(key, s);
         break;
       }
+      case ParamKind::kString:
+        if (!v.is_string() || v.get<std::string>().empty())
+          cx.Fail(kptr, "expected a non-empty string, got " + Describe(v));
+        values->SetChoice(key, v.get<std::string>());
+        break;
       case ParamKind::kBool:
         if (!v.is_boolean()) cx.Fail(kptr, "expected true or false, got " + Describe(v));
         values->SetNum(key, v.get<bool>() ? 1.0 : 0.0);
@@ -121,6 +126,7 @@ ordered_json TableToJson(const ParamValues& values, const ParamTable& table) {
   for (const ParamSpec& p : table) {
     switch (p.kind) {
       case ParamKind::kChoice:
+      case ParamKind::kString:
         o[p.name] = values.Choice(p.name);
         break;
       case ParamKind::kBool:
@@ -312,6 +318,12 @@ Scenario Validate(const Context& cx, const json& doc, const std::string& run_nam
               Number(w.Num("contact_timeconst_s")) + " is below 2 * timestep_s = " +
                   Number(2.0 * dt) + " (MuJoCo would silently clamp it)");
   }
+  if (s.workpiece.type == "tape")
+    for (const char* key : {"contact_timeconst_s", "clamp_timeconst_s"})
+      if (s.workpiece.values.Num(key) < 2.0 * dt)
+        cx.Fail(std::string("/workpiece/") + key,
+                Number(s.workpiece.values.Num(key)) + " is below 2 * timestep_s = " +
+                    Number(2.0 * dt) + " (MuJoCo would silently clamp it)");
   return s;
 }
 

@@ -46,6 +46,20 @@ ParamTable MetricsTable() {
 ParamTable OutputsTable() {
   return {
       BoolParam("frames", false, "write rendered PNG frames (also: forcebench run --frames)"),
+      NumberParam("frames_per_s", 20.0, 0.01, 1000.0,
+                  "frames per second of simulated time; at most one per control tick"),
+      IntegerParam("frames_width_px", 640, 16, 8192,
+                   "frame width; at most the model's off-screen buffer (visual/global offwidth)"),
+      IntegerParam("frames_height_px", 480, 16, 8192,
+                   "frame height; at most the model's off-screen buffer (visual/global offheight)"),
+      StringParam("frames_camera", "side",
+                  "a camera of the model by name; every model has side (workpiece and tool) and "
+                  "contact (close-up); free is MuJoCo's default view"),
+      BoolParam("frames_overlay", true, "print time, true and desired force, controller and σ"),
+      BoolParam("frames_contact_forces", true, "draw MuJoCo's contact points and force arrows"),
+      BoolParam("video", false,
+                "frames, then video.mp4 assembled by ffmpeg when it is installed (also: forcebench "
+                "run --video)"),
   };
 }
 

@@ -1,0 +1,8 @@
+# Timing lives here, never in tests (STYLE.md). Run: build/bench/render_bench
+if(FB_HAVE_RENDER)
+  add_executable(render_bench render_bench.cc)
+  target_link_libraries(render_bench PRIVATE fb_runner benchmark::benchmark ${LODEPNG_LIBRARY})
+  target_include_directories(render_bench PRIVATE ${LODEPNG_INCLUDE_DIR})
+  target_compile_options(render_bench PRIVATE ${FB_WARNINGS})
+  target_compile_definitions(render_bench PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

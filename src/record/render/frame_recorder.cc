@@ -1,0 +1,224 @@
+// FrameRecorder with OSMesa: validation, the frame schedule, the overlay text, the contact
+// sheet. Rendering happens on the calling (simulation) thread, encoding in the EncodePool.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "core/errors.h"
+#include "record/render/render_internal.h"
+#include "record/renderer.h"
+#include "record/result_folder.h"
+
+namespace fb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSheetTiles = 6;   // frames on the contact sheet
+constexpr int kSheetCols = 3;    // ... in this many columns
+constexpr int kTileMaxPx = 320;  // tile width at most (frames are downscaled by a whole factor)
+constexpr int kQueueFrames = 4;  // frames rendered ahead of the encoders at most
+
+std::string Px(int w, int h) { return std::to_string(w) + " x " + std::to_string(h) + " px"; }
+
+// Validation that needs no GL: throws InputError naming the scenario path.
+int CameraId(const mjModel* m, const std::string& model_name, const std::string& camera) {
+  const int id = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+  if (id >= 0 || camera == "free") return id;
+  std::string names;
+  for (int i = 0; i < m->ncam; ++i) {
+    const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
+    names += std::string(names.empty() ? "" : ", ") + (n ? n : "(unnamed)");
+  }
+  throw InputError("/outputs/frames_camera: the model " + model_name + " has no camera named \"" +
+                   camera + "\"; its cameras: " + (names.empty() ? "none" : names) +
+                   " (or \"free\" for MuJoCo's default view)");
+}
+
+void CheckSize(const mjModel* m, const std::string& model_name, const FrameSettings& s) {
+  const int ow = m->vis.global.offwidth, oh = m->vis.global.offheight;
+  const std::string why = " is larger than the off-screen buffer of " + model_name + ", " +
+                          Px(ow, oh) +
+                          " (raise <visual><global offwidth/offheight> in the model or ask for a "
+                          "smaller frame)";
+  if (s.width_px > ow)
+    throw InputError("/outputs/frames_width_px: " + std::to_string(s.width_px) + " px" + why);
+  if (s.height_px > oh)
+    throw InputError("/outputs/frames_height_px: " + std::to_string(s.height_px) + " px" + why);
+}
+
+// Creates dir, checks it can be written and removes frames an earlier run left there (so a
+// shorter run never shows, or assembles into a video, a longer run's tail).
+void PrepareFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(dir + ": cannot create the frames folder" +
+                     (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+  const std::string probe = dir + "/.forcebench-write-probe";
+  {
+    std::ofstream out(probe);
+    if (!out) throw InputError(dir + ": the frames folder is not writable");
+  }
+  fs::remove(probe, ec);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = (name.rfind("frame_", 0) == 0 || name.rfind("contact_sheet", 0) == 0) &&
+                      (name.find(".png") != std::string::npos);
+    if (ours) fs::remove(e.path(), ec);
+  }
+}
+
+}  // namespace
+
+bool RenderingAvailable() { return true; }
+
+std::vector<unsigned char> EncodePngFast(const unsigned char* rgb, int width, int height) {
+  return render::EncodePng(rgb, width, height);
+}
+
+class FrameRecorder::Impl {
+ public:
+  Impl(const mjModel* m, std::string model_name, const FrameSettings& s, double period_s,
+       Tick ticks, std::string dir)
+      : s_(s), period_s_(period_s), dir_(std::move(dir)), t0_(Clock::now()) {
+    if (!(s.fps > 0.0) || s.fps * period_s > 1.0 + 1e-9)
+      throw InputError("/outputs/frames_per_s: " + std::to_string(s.fps) +
+                       " is more than one frame per control tick; allowed (0, " +
+                       std::to_string(1.0 / period_s) + "]");
+    const int cam = CameraId(m, model_name, s.camera);
+    CheckSize(m, model_name, s);
+    PrepareFolder(dir_);
+    gl_ = std::make_unique<render::GlScene>(m, cam, s.width_px, s.height_px, s.contact_forces);
+    pool_ = std::make_unique<render::EncodePool>(s.width_px, s.height_px, kQueueFrames,
+                                                 std::max(1, s.encoder_threads), dir_);
+    rgb_scratch_.assign(static_cast<std::size_t>(3) * s.width_px * s.height_px, 0);
+    PlanSheet(FramesIn(ticks, s.fps, period_s));
+  }
+
+  bool Due(Tick k) const { return k == FrameTick(next_, s_.fps, period_s_); }
+
+  void Capture(const mjData* d, const FrameText& text) {
+    const std::string err = pool_->Error();
+    if (!err.empty()) throw InputError(err);
+    const int slot = pool_->Acquire();
+    const auto t0 = Clock::now();
+    Render(d, text, pool_->Buffer(slot));
+    render_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    int factor = 0, x = 0, y = 0;
+    const auto it = std::find(sheet_frames_.begin(), sheet_frames_.end(), next_);
+    if (it != sheet_frames_.end()) {
+      const int tile = static_cast<int>(it - sheet_frames_.begin());
+      factor = factor_;
+      x = (tile % kSheetCols) * (tile_w_ + kGap) + kGap;
+      y = (tile / kSheetCols) * (tile_h_ + kGap) + kGap;
+    }
+    pool_->Submit(slot, next_, factor, x, y);
+    ++next_;
+  }
+
+  FrameStats Finish() {
+    pool_->Drain();
+    const std::string err = pool_->Error();
+    if (!err.empty()) throw InputError(err);
+    if (pool_->Written() > 0) {
+      const std::vector<unsigned char> png =
+          render::EncodePng(pool_->sheet().data(), pool_->sheet_width(), pool_->sheet_height());
+      WriteFileAtomic(dir_ + "/contact_sheet.png", std::string(png.begin(), png.end()));
+    }
+    FrameStats st;
+    st.frames_written = pool_->Written();
+    st.wall_time_s = std::chrono::duration<double>(Clock::now() - t0_).count();
+    if (st.frames_written > 0) {
+      st.render_s_per_frame = render_s_ / static_cast<double>(st.frames_written);
+      st.encode_s_per_frame = pool_->EncodeSeconds() / static_cast<double>(st.frames_written);
+    }
+    st.frames_per_s = st.wall_time_s > 0 ? st.frames_written / st.wall_time_s : 0.0;
+    st.dir = dir_;
+    return st;
+  }
+
+  void RenderTo(const mjData* d, const FrameText& text, std::vector<unsigned char>* rgb) {
+    Render(d, text, rgb_scratch_.data());
+    const std::size_t row = static_cast<std::size_t>(3) * s_.width_px;
+    rgb->resize(row * s_.height_px);
+    for (int y = 0; y < s_.height_px; ++y)
+      std::copy_n(rgb_scratch_.data() + row * (s_.height_px - 1 - y), row, rgb->data() + row * y);
+  }
+
+  bool Project(const mjData* d, const double p[3], double* col, double* row) const {
+    return gl_->Project(d, p, col, row);
+  }
+
+ private:
+  static constexpr int kGap = 4;  // px between contact-sheet tiles
+
+  void PlanSheet(long long frames) {
+    const int tiles = static_cast<int>(std::min<long long>(kSheetTiles, frames));
+    if (tiles == 0) return;
+    factor_ = std::max(1, (s_.width_px + kTileMaxPx - 1) / kTileMaxPx);
+    tile_w_ = s_.width_px / factor_;
+    tile_h_ = s_.height_px / factor_;
+    const int cols = std::min(kSheetCols, tiles);
+    const int rows = (tiles + kSheetCols - 1) / kSheetCols;
+    pool_->SetSheet(cols * (tile_w_ + kGap) + kGap, rows * (tile_h_ + kGap) + kGap);
+    // Evenly spread over the run, first and last frame included.
+    for (int j = 0; j < tiles; ++j)
+      sheet_frames_.push_back(tiles == 1 ? 0 : std::llround(j * (frames - 1.0) / (tiles - 1)));
+  }
+
+  // Renders into a bottom-up buffer; the overlay text is formatted into fixed buffers.
+  void Render(const mjData* d, const FrameText& t, unsigned char* rgb) {
+    if (!s_.overlay) {
+      gl_->Render(d, nullptr, nullptr, rgb);
+      return;
+    }
+    char sigma[32];
+    if (std::isfinite(t.sigma))
+      std::snprintf(sigma, sizeof(sigma), "%.5f", t.sigma);
+    else
+      std::snprintf(sigma, sizeof(sigma), "-");
+    std::snprintf(values_, sizeof(values_), "%.3f s\n%.2f N\n%.2f N\n%s\n%s", t.t_s, t.f_true_N,
+                  t.f_d_N, s_.controller.c_str(), sigma);
+    gl_->Render(d, "time\nforce (true)\nforce (desired)\ncontroller\nsigma", values_, rgb);
+  }
+
+  FrameSettings s_;
+  double period_s_;
+  std::string dir_;
+  Clock::time_point t0_;
+  std::unique_ptr<render::GlScene> gl_;
+  std::unique_ptr<render::EncodePool> pool_;
+  std::vector<unsigned char> rgb_scratch_;
+  long long next_ = 0;  // index of the next frame
+  double render_s_ = 0.0;
+  std::vector<long long> sheet_frames_;
+  int factor_ = 1, tile_w_ = 0, tile_h_ = 0;
+  char values_[256] = "";
+};
+
+FrameRecorder::FrameRecorder(const mjModel* m, std::string model_name,
+                             const FrameSettings& settings, double period_s, Tick ticks,
+                             std::string frames_dir)
+    : impl_(std::make_unique<Impl>(m, std::move(model_name), settings, period_s, ticks,
+                                   std::move(frames_dir))) {}
+
+FrameRecorder::~FrameRecorder() = default;
+
+bool FrameRecorder::Due(Tick k) const { return impl_->Due(k); }
+void FrameRecorder::Capture(const mjData* d, const FrameText& text) { impl_->Capture(d, text); }
+FrameStats FrameRecorder::Finish() { return impl_->Finish(); }
+void FrameRecorder::RenderTo(const mjData* d, const FrameText& text,
+                             std::vector<unsigned char>* rgb) {
+  impl_->RenderTo(d, text, rgb);
+}
+bool FrameRecorder::Project(const mjData* d, const double p_W[3], double* col, double* row) const {
+  return impl_->Project(d, p_W, col, row);
+}
+
+}  // namespace fb

@@ -1,0 +1,112 @@
+// Pieces of the OSMesa frame recorder (compiled only when FB_HAVE_RENDER): the GL scene that
+// renders on the simulation thread, and the pool of PNG encoders that runs beside it.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fb::render {
+
+// An OSMesa context with MuJoCo's scene and render context for one model, camera and size.
+// Lives on one thread (the one that made it); every call makes its context current first.
+class GlScene {
+ public:
+  // camera_id: a model camera, or -1 for MuJoCo's free camera. Throws InputError when OSMesa
+  // or MuJoCo cannot make the context (names what failed).
+  GlScene(const mjModel* m, int camera_id, int width_px, int height_px, bool contact_forces);
+  ~GlScene();
+  GlScene(const GlScene&) = delete;
+  GlScene& operator=(const GlScene&) = delete;
+
+  // Renders state d (read only) and, when labels is not null, the two-column overlay; reads
+  // the frame back into rgb (width*height*3 bytes, bottom row first, as OpenGL stores it).
+  void Render(const mjData* d, const char* labels, const char* values, unsigned char* rgb);
+  // Column and row (from the top) of world point p in the frame; false when behind the camera.
+  bool Project(const mjData* d, const double p[3], double* col, double* row);
+
+ private:
+  void MakeCurrent();
+  void UpdateScene(const mjData* d);
+
+  const mjModel* m_;
+  int width_, height_;
+  void* osmesa_ = nullptr;                 // OSMesaContext, kept opaque here
+  std::vector<unsigned char> window_buf_;  // OSMesa's (unused) default framebuffer
+  mjvScene scn_;
+  mjrContext con_;
+  mjvCamera cam_;
+  mjvOption opt_;
+  mjvPerturb pert_;
+};
+
+// Fast PNG encoding of an RGB image given top row first (lodepng, settings chosen by measure).
+std::vector<unsigned char> EncodePng(const unsigned char* rgb, int width, int height);
+
+// Box-filter downscale of a bottom-up RGB frame by an integer factor into a top-down tile of
+// the contact sheet at (x0, y0).
+void DownscaleInto(const unsigned char* frame_bottom_up, int width, int height, int factor,
+                   unsigned char* sheet, int sheet_width, int x0, int y0);
+
+// A fixed pool of frame buffers and encoder threads. The simulation thread acquires a free
+// buffer, renders into it and submits it; a worker flips, encodes and writes it atomically as
+// dir/frame_NNNNNN.png, then frees the buffer. With every buffer in use, Acquire() waits: a
+// bounded queue, so memory stays fixed however slow the disk is.
+class EncodePool {
+ public:
+  // Allocates buffers of width*height*3 bytes and starts threads workers.
+  EncodePool(int width, int height, int buffers, int threads, std::string dir);
+  ~EncodePool();  // drains and joins
+  EncodePool(const EncodePool&) = delete;
+  EncodePool& operator=(const EncodePool&) = delete;
+
+  // A free buffer (bottom-up RGB) to render into; waits while all are in use.
+  int Acquire();
+  unsigned char* Buffer(int slot) { return buffers_[slot].data(); }
+  // Queues the buffer as frame number index. thumb_* place its thumbnail on the contact sheet
+  // (thumb_factor 0: not on the sheet).
+  void Submit(int slot, long long index, int thumb_factor, int thumb_x, int thumb_y);
+  // Waits until every submitted frame is written; joins the workers. Idempotent.
+  void Drain();
+
+  // The first write error ("" when none); frames written; total encode+write time [s].
+  std::string Error();
+  long long Written();
+  double EncodeSeconds();
+
+  // The contact sheet the workers draw thumbnails into (top row first, RGB).
+  void SetSheet(int width, int height);
+  const std::vector<unsigned char>& sheet() const { return sheet_; }
+  int sheet_width() const { return sheet_w_; }
+  int sheet_height() const { return sheet_h_; }
+
+ private:
+  struct Job {
+    int slot;
+    long long index;
+    int thumb_factor, thumb_x, thumb_y;
+  };
+  void Work();
+
+  int width_, height_;
+  std::string dir_;
+  std::vector<std::vector<unsigned char>> buffers_;
+  std::vector<int> free_;  // free slots (capacity = buffers)
+  std::vector<Job> ring_;  // queued jobs (capacity = buffers)
+  std::size_t head_ = 0, count_ = 0;
+  bool stop_ = false;
+  std::mutex mu_;
+  std::condition_variable job_ready_, slot_free_;
+  std::vector<std::thread> threads_;
+  std::string error_;
+  long long written_ = 0;
+  double encode_s_ = 0.0;
+  std::vector<unsigned char> sheet_;
+  int sheet_w_ = 0, sheet_h_ = 0;
+};
+
+}  // namespace fb::render
