@@ -240,9 +240,11 @@ TEST(RenderErrors, UnknownCameraName) {
   EXPECT_THROWS_MESSAGE(FrameRecorder(plant->model(), "slider.xml", fs, 0.004, 10, dir),
                         "/outputs/frames_camera: the model slider.xml has no camera named "
                         "\"overhead\"; its cameras: side, contact");
-  // From a scenario file the loader already refuses it, naming the same path.
-  EXPECT_THROWS_MESSAGE(ShortPlane(R"({"frames_camera": "overhead"})"),
-                        "/outputs/frames_camera: \"overhead\" is not allowed");
+  // From a scenario the run refuses it before simulating, naming the file and the same path.
+  EXPECT_THROWS_MESSAGE(
+      RunTo(ShortPlane(R"({"frames": true, "frames_camera": "overhead"})"), dir, false),
+      ": /outputs/frames_camera: the model slider.xml has no camera named "
+      "\"overhead\"");
   fs::remove_all(dir);
 }
 

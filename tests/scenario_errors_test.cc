@@ -84,8 +84,13 @@ std::vector<BadCase> Cases() {
       {"set_out_of_range", v, "--set /control/controller/sigma=2",
        "/control/controller/sigma: 2 is out of range; allowed [0, 1] (the value comes from --set"},
       {"set_unknown_key", v, "--set /task/speed=3", "/task/speed: unknown key; allowed keys here"},
-      {"set_no_parent", v, "--set /nothing/here=3",
-       "--set /nothing/here: /nothing is not an object"},
+      {"set_unknown_section", v, "--set /nothing/here=3",
+       "/nothing: unknown key; allowed keys here: schema_version"},
+      {"set_not_an_object", v, "--set /task/duration_s/x=3",
+       "--set /task/duration_s/x: /task/duration_s is not an object"},
+      {"set_camera", v, "--set /outputs/frames_camera=top",
+       "/outputs/frames_camera: the model slider.xml has no camera named \"top\"; its cameras: "
+       "side, contact"},
       {"set_syntax", v, "--set task/force_N=3",
        "--set task/force_N=3: expected /json/pointer=VALUE"},
   };

@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "record/renderer.h"
 #include "runner/plant_factory.h"
 
 namespace fb {
@@ -38,7 +39,15 @@ std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
   if (all.empty() && !only.empty()) throw InputError("--only: no run matches the given patterns");
   // Building each plant checks what only the model can tell (reachability of the arm's path,
   // model files, names), before anything runs or is written.
-  for (const Scenario& s : all) MakePlant(s);
+  for (const Scenario& s : all) {
+    const std::unique_ptr<Plant> plant = MakePlant(s);
+    try {
+      CheckFrameSettings(plant->model(), s.plant.values.Choice("model"),
+                         FrameSettingsFrom(s.outputs), s.period_s());
+    } catch (const InputError& e) {
+      throw InputError(s.source + ": " + e.what());
+    }
+  }
   return all;
 }
 

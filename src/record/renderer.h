@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/params.h"
 #include "core/ticks.h"
 
 namespace fb {
@@ -31,6 +32,16 @@ struct FrameSettings {
   std::string controller;       // controller name shown in the overlay, e.g. "dahi (exp)"
   int encoder_threads = 1;      // PNG encoding workers off the simulation thread
 };
+
+// The /outputs/frames_* rows of a scenario (controller label and threads left to the caller).
+FrameSettings FrameSettingsFrom(const ParamValues& outputs);
+// The camera's id in m (-1 for "free"); throws InputError naming /outputs/frames_camera and
+// listing the model's cameras when there is none of that name.
+int FrameCameraId(const mjModel* m, const std::string& model_name, const std::string& camera);
+// Checks the rate (at most one frame per tick), the camera and that the frame fits the model's
+// off-screen buffer; throws InputError naming the /outputs/frames_* path.
+void CheckFrameSettings(const mjModel* m, const std::string& model_name, const FrameSettings& s,
+                        double period_s);
 
 // The values printed on one frame, taken from the runner's row for that tick.
 struct FrameText {

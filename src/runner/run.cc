@@ -71,13 +71,7 @@ std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const RunOpt
                                                  Tick ticks) {
   const ParamValues& o = s.outputs;
   if (!(opt.frames || opt.video || o.Bool("frames") || o.Bool("video")) || !folder) return nullptr;
-  FrameSettings fs;
-  fs.fps = o.Num("frames_per_s");
-  fs.width_px = o.Int("frames_width_px");
-  fs.height_px = o.Int("frames_height_px");
-  fs.camera = o.Choice("frames_camera");
-  fs.overlay = o.Bool("frames_overlay");
-  fs.contact_forces = o.Bool("frames_contact_forces");
+  FrameSettings fs = FrameSettingsFrom(o);
   fs.controller = ControllerLabel(s);
   // Encoders beside the simulation thread, leaving it (and llvmpipe) a core.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());

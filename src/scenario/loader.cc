@@ -347,11 +347,12 @@ void ApplyOverride(const Context& cx, json& doc, const Override& o) {
     throw InputError("--set " + o.pointer + ": not a JSON pointer (expected /section/key)");
   }
   if (ptr.empty()) throw InputError("--set: the pointer must name a key, e.g. /task/force_N");
-  const json::json_pointer parent = ptr.parent_pointer();
-  if (!doc.contains(parent) || !doc[parent].is_object())
-    throw InputError("--set " + o.pointer + ": " +
-                     (parent.empty() ? std::string("/") : parent.to_string()) +
-                     " is not an object in " + cx.source());
+  // Missing sections on the way are created (validation then checks every key); a value that
+  // is not an object cannot hold a key.
+  for (json::json_pointer p = ptr.parent_pointer(); !p.empty(); p = p.parent_pointer())
+    if (doc.contains(p) && !doc[p].is_object())
+      throw InputError("--set " + o.pointer + ": " + p.to_string() + " is not an object in " +
+                       cx.source());
   doc[ptr] = o.value;
 }
 
@@ -372,10 +373,10 @@ Override ParseOverride(const std::string& text) {
   return o;
 }
 
-std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& source,
-                                       const std::vector<Override>& overrides,
-                                       const std::vector<std::string>& only) {
-  Context cx(source, overrides);
+namespace {
+
+// Top-level keys, schema_version and name; returns the name.
+std::string CheckHeader(const Context& cx, const json& doc) {
   ExpectObject(cx, doc, "");
   static const std::vector<std::string> kTop = {
       "schema_version", "name", "description", "seed",    "plant",   "workpiece", "physics",
@@ -395,7 +396,16 @@ std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& sourc
                                    "; this forcebench reads schema_version " +
                                    std::to_string(kSchemaVersion));
   if (!doc.contains("name")) cx.Fail("/name", "missing; every scenario has a name");
-  const std::string name = ReadName(cx, doc["name"], "/name");
+  return ReadName(cx, doc["name"], "/name");
+}
+
+}  // namespace
+
+std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& source,
+                                       const std::vector<Override>& overrides,
+                                       const std::vector<std::string>& only) {
+  Context cx(source, overrides);
+  const std::string name = CheckHeader(cx, doc);
 
   // Each variant is the base with the variant's sections merged in.
   std::vector<std::pair<std::string, json>> docs;
@@ -426,20 +436,22 @@ std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& sourc
         patch[it.key()] = it.value();
         MergeInto(merged, patch);
       }
-      docs.emplace_back(name + "-" + vname, std::move(merged));
+      docs.emplace_back("-" + vname, std::move(merged));
     }
   } else {
-    docs.emplace_back(name, std::move(base));
+    docs.emplace_back("", std::move(base));
   }
 
   std::vector<Scenario> out;
-  for (auto& [run_name, d] : docs) {
+  for (auto& [suffix, d] : docs) {
+    const std::string planned = name + suffix;
     if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& p) {
-          return fnmatch(p.c_str(), run_name.c_str(), 0) == 0;
+          return fnmatch(p.c_str(), planned.c_str(), 0) == 0;
         }))
       continue;
     for (const Override& o : overrides) ApplyOverride(cx, d, o);
-    out.push_back(Validate(cx, d, run_name));
+    // Overrides may touch the header too (/name, /seed, a key that does not exist): check again.
+    out.push_back(Validate(cx, d, CheckHeader(cx, d) + suffix));
   }
   return out;
 }

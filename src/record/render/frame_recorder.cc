@@ -23,34 +23,6 @@ constexpr int kSheetCols = 3;    // ... in this many columns
 constexpr int kTileMaxPx = 320;  // tile width at most (frames are downscaled by a whole factor)
 constexpr int kQueueFrames = 4;  // frames rendered ahead of the encoders at most
 
-std::string Px(int w, int h) { return std::to_string(w) + " x " + std::to_string(h) + " px"; }
-
-// Validation that needs no GL: throws InputError naming the scenario path.
-int CameraId(const mjModel* m, const std::string& model_name, const std::string& camera) {
-  const int id = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
-  if (id >= 0 || camera == "free") return id;
-  std::string names;
-  for (int i = 0; i < m->ncam; ++i) {
-    const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
-    names += std::string(names.empty() ? "" : ", ") + (n ? n : "(unnamed)");
-  }
-  throw InputError("/outputs/frames_camera: the model " + model_name + " has no camera named \"" +
-                   camera + "\"; its cameras: " + (names.empty() ? "none" : names) +
-                   " (or \"free\" for MuJoCo's default view)");
-}
-
-void CheckSize(const mjModel* m, const std::string& model_name, const FrameSettings& s) {
-  const int ow = m->vis.global.offwidth, oh = m->vis.global.offheight;
-  const std::string why = " is larger than the off-screen buffer of " + model_name + ", " +
-                          Px(ow, oh) +
-                          " (raise <visual><global offwidth/offheight> in the model or ask for a "
-                          "smaller frame)";
-  if (s.width_px > ow)
-    throw InputError("/outputs/frames_width_px: " + std::to_string(s.width_px) + " px" + why);
-  if (s.height_px > oh)
-    throw InputError("/outputs/frames_height_px: " + std::to_string(s.height_px) + " px" + why);
-}
-
 // Creates dir, checks it can be written and removes frames an earlier run left there (so a
 // shorter run never shows, or assembles into a video, a longer run's tail).
 void PrepareFolder(const std::string& dir) {
@@ -87,12 +59,8 @@ class FrameRecorder::Impl {
   Impl(const mjModel* m, std::string model_name, const FrameSettings& s, double period_s,
        Tick ticks, std::string dir)
       : s_(s), period_s_(period_s), dir_(std::move(dir)), t0_(Clock::now()) {
-    if (!(s.fps > 0.0) || s.fps * period_s > 1.0 + 1e-9)
-      throw InputError("/outputs/frames_per_s: " + std::to_string(s.fps) +
-                       " is more than one frame per control tick; allowed (0, " +
-                       std::to_string(1.0 / period_s) + "]");
-    const int cam = CameraId(m, model_name, s.camera);
-    CheckSize(m, model_name, s);
+    CheckFrameSettings(m, model_name, s, period_s);
+    const int cam = FrameCameraId(m, model_name, s.camera);
     PrepareFolder(dir_);
     gl_ = std::make_unique<render::GlScene>(m, cam, s.width_px, s.height_px, s.contact_forces);
     pool_ = std::make_unique<render::EncodePool>(s.width_px, s.height_px, kQueueFrames,
