@@ -8,3 +8,9 @@ bash scripts/build.sh
 echo
 echo "== paper simulation suite (paper §IV): slider on the spring plate =="
 build/forcebench run scenarios/paper-sim/ --out results
+echo
+echo "== the same suite on the 2-DOF arm =="
+build/forcebench run scenarios/arm-sim/ --out results
+echo
+echo "== arm vs slider (true force) =="
+python3 scripts/compare_runs.py results sim-arm- sim-slider-
