@@ -19,7 +19,7 @@
     <!-- As in slider.xml: no multisampling (software GL), visible contact points and arrows. -->
     <quality shadowsize="0" offsamples="0"/>
     <map force="0.003"/>
-    <scale forcewidth="0.1" contactwidth="0.25" contactheight="0.05"/>
+    <scale forcewidth="0.05" contactwidth="0.08" contactheight="0.02"/>
     <rgba contactpoint="0.1 0.9 0.2 1" contactforce="0.95 0.1 0.1 1"/>
   </visual>
 
