@@ -1,5 +1,5 @@
 // The 2-DOF planar arm of SPEC §4 (models/arm.xml) pressing its roller on a workpiece
-// (ArmWorkpiece: the spring plate, later the steel tape).
+// (ArmWorkpiece: the spring plate of arm_workpiece.h, the steel tape of arm_tape.h).
 //
 // Position-controlled like an industrial robot: every tick the command (x_c, z_c) — the
 // roller's lowest point — goes through analytic inverse kinematics (elbow up); the joint
