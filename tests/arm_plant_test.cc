@@ -199,7 +199,8 @@ TEST(ArmPlant, AnUnreachableCommandEndsTheTickWithAReason) {
 TEST(ArmPlant, ARunWhoseCommandLeavesTheWorkspaceEndsAsDiverged) {
   const std::vector<std::string> sets = {"/task/path_start_x_m=0.1", "/task/duration_s=2",
                                          "/task/tracking_start_s=2", "/plant/reach_margin_m=0"};
-  const ArmKinematics& k = MakeArm(ArmScenario("plane", sets))->kinematics();
+  const auto arm = MakeArm(ArmScenario("plane", sets));
+  const ArmKinematics& k = arm->kinematics();
   // The band checked at x = 0.1 m: z from -f_d / k_min to the initial gap.
   const double lo = -30.0 / 3800.0, hi = 0.01;
   double tilt = 0.0;

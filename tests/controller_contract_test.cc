@@ -131,10 +131,11 @@ TEST(Registry, PresetsNameRealParametersAndPassChecks) {
   for (const Preset& p : PresetTable()) {
     const ControllerEntry* e = FindController(p.controller);
     ASSERT_NE(e, nullptr) << p.controller;
-    ParamValues v = ParamValues::Defaults(e->params());
+    const ParamTable table = e->params();  // FindParam points into it: keep it alive
+    ParamValues v = ParamValues::Defaults(table);
     if (!p.mode.empty()) v.SetChoice("mode", p.mode);
     for (const PresetValue& pv : p.values) {
-      const ParamSpec* spec = FindParam(e->params(), pv.name);
+      const ParamSpec* spec = FindParam(table, pv.name);
       ASSERT_NE(spec, nullptr) << p.name << ": " << pv.name;
       if (pv.choice.empty()) {
         EXPECT_TRUE(spec->InRange(pv.number)) << p.name << ": " << pv.name;

@@ -105,18 +105,19 @@ TEST(PaperExp, SuiteReproducesTheExperimentClaims) {
     Claim("overshoot AHI 0.03 > AHI 0.007 > HI" + at, a30 > a7 && a7 > hi,
           Fmt("%.2f > %.2f > %.2f %%", a30, a7, hi));
     // Claim 2: DAHI's overshoot near HI's and well below AHI's. Below AHI's holds; near HI's
-    // (the simulation suite's criterion) does not: σ's approach value is 19 % (recip) and 34 %
-    // (exp) of σ_max = 0.007 with paper-exp, so σ winds ρ up during the 1.1-1.2 s
-    // free-air approach, and exp's σ reaches σ_max once |Δf| < ln(1/σ_max − U − 1)/α = 2.5 N.
+    // (the simulation suite's criterion) holds for recip but not for exp on the elastic
+    // supports: exp's σ reaches σ_max once |Δf| < ln(1/σ_max − U − 1)/α = 1.9 N, and the force
+    // rises slowly on the tape (b_d/k ≈ 0.9 s), so ρ winds up over the last part of the rise.
     for (const char* d : {"dahi-recip", "dahi-exp"}) {
       const double x = s.Over(sup, d);
+      const bool recip = std::string(d) == "dahi-recip";
       Claim(std::string(d) + " overshoot below AHI 0.007's" + at, x < a7,
             Fmt("%.2f < %.2f %%", x, a7));
-      Unasserted(std::string(d) + " overshoot below half AHI 0.03's (the simulation's bound)" + at,
-                 x < 0.5 * a30, Fmt("%.2f < %.2f %%", x, 0.5 * a30));
-      Unasserted(std::string(d) + " overshoot near HI's: DAHI - HI < 0.25 (AHI 0.03 - HI)" + at,
-                 x - hi < 0.25 * (a30 - hi),
-                 Fmt("%.2f - %.2f vs %.2f %%", x, hi, 0.25 * (a30 - hi)));
+      Claim(std::string(d) + " overshoot below half AHI 0.03's (the simulation's bound)" + at,
+            x < 0.5 * a30, Fmt("%.2f < %.2f %%", x, 0.5 * a30));
+      (recip ? Claim : Unasserted)(
+          std::string(d) + " overshoot near HI's: DAHI - HI < 0.25 (AHI 0.03 - HI)" + at,
+          x - hi < 0.25 * (a30 - hi), Fmt("%.2f - %.2f vs %.2f %%", x, hi, 0.25 * (a30 - hi)));
     }
     // The experiment's own claim: DAHI exp suppresses overshoot at least as well as recip.
     Unasserted("dahi-exp overshoot <= dahi-recip's" + at,
@@ -139,15 +140,18 @@ TEST(PaperExp, SuiteReproducesTheExperimentClaims) {
     // the stage's 0.63 rad/s, where the loop amplifies the error.
     Unasserted("dahi-recip rmse < HI's" + at, e_rec < e_hi, Fmt("%.4f < %.4f N", e_rec, e_hi));
 
-    // Claim 5: σ adapts. Small in the approach, near σ_max while tracking: σ stays below half
-    // σ_max in the approach and above 0.6 σ_max (the simulation suite's bound) in tracking.
+    // Claim 5: σ adapts: below 0.1 σ_max in the approach (the simulation suite's bound) and
+    // above 0.6 σ_max while tracking. Recip's σ falls with |Δf| as 1/(α|Δf| + U), and on the
+    // moving support |Δf| stays at a few tenths of a newton: there its tracking σ is only about
+    // a third of σ_max (not asserted).
+    const bool moving = std::string(sup) == "moving-elastic";
     for (const char* d : {"dahi-recip", "dahi-exp"}) {
       const double ap = s.Sigma(sup, d, "approach"), tr = s.Sigma(sup, d, "tracking");
-      Claim(std::string(d) + " sigma approach < 0.5 sigma_max, tracking > 0.6 sigma_max" + at,
-            ap < 0.5 * kSigmaMax && tr > 0.6 * kSigmaMax,
-            Fmt("%.5f < %.5f, %.5f > %.5f", ap, 0.5 * kSigmaMax, tr, 0.6 * kSigmaMax));
-      Unasserted(std::string(d) + " sigma approach < 0.1 sigma_max (the simulation's bound)" + at,
-                 ap < 0.1 * kSigmaMax, Fmt("%.5f vs %.5f", ap, 0.1 * kSigmaMax));
+      Claim(std::string(d) + " sigma approach < 0.1 sigma_max (the simulation's bound)" + at,
+            ap < 0.1 * kSigmaMax, Fmt("%.5f < %.5f", ap, 0.1 * kSigmaMax));
+      (moving && std::string(d) == "dahi-recip" ? Unasserted : Claim)(
+          std::string(d) + " sigma while tracking > 0.6 sigma_max" + at, tr > 0.6 * kSigmaMax,
+          Fmt("%.5f > %.5f", tr, 0.6 * kSigmaMax));
     }
     // Paper Fig. 17: exp has the lower σ in the contact stage.
     Unasserted("dahi-exp sigma in the approach below dahi-recip's" + at,

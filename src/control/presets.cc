@@ -26,6 +26,14 @@ const char* const kExpWhy =
     "e^{α|Δf|} + e^{β|Δf'|} < 1/σ_max − U (|Δf| up to about 0.45 f_d at rest). "
     "β·f_d = 0.9 s: e^{β|Δf'|} ≈ 6.6e7 on an impact transient (f_d in 0.05 s), ≈ 1.5 for noise.";
 
+// The experiment's σ_max is 7 times smaller and f_d 10 times smaller than the simulation's.
+const char* const kExpScaling =
+    "the same U rules as paper-sim; β·f_d = 0.9 s as in paper-sim; α keeps σ during the "
+    "approach (|Δf| = f_d) the same fraction of σ_max as in paper-sim: recip (α f_d + U) σ_max = "
+    "31 gives α = 1430/N (σ ≈ 0.03 σ_max), exp e^{α f_d} σ_max = 20 gives α = 2.65/N "
+    "(σ ≈ 0.05 σ_max). Scaling α by 30 N / 3 N alone would leave σ at 19 % (recip) and 34 % "
+    "(exp) of σ_max during the approach, and the integral term would wind up.";
+
 }  // namespace
 
 const std::vector<Preset>& PresetTable() {
@@ -78,28 +86,22 @@ const std::vector<Preset>& PresetTable() {
        {{"m_d_kg", 1.0},
         {"b_d_N_s_per_m", 450.0},
         {"k_d_N_per_m", 0.0},
-        {"alpha_per_N", 200.0},
+        {"alpha_per_N", 1430.0},
         {"beta_s_per_N", 0.3},
         {"U", 1.0 / 0.007},
         {"sigma_max", 0.007}},
-       std::string(kExpBase) +
-           "; σ_max = 0.007 as in §V-A; α, β scaled by 30 N / 3 N from "
-           "paper-sim; " +
-           kRecipWhy},
+       std::string(kExpBase) + "; σ_max = 0.007 as in §V-A; " + kExpScaling},
       {"paper-exp",
        "dahi",
        "exp",
        {{"m_d_kg", 1.0},
         {"b_d_N_s_per_m", 450.0},
         {"k_d_N_per_m", 0.0},
-        {"alpha_per_N", 2.0},
+        {"alpha_per_N", 2.65},
         {"beta_s_per_N", 0.3},
         {"U", kUExp},
         {"sigma_max", 0.007}},
-       std::string(kExpBase) +
-           "; σ_max = 0.007 as in §V-A; α, β scaled by 30 N / 3 N from "
-           "paper-sim; " +
-           kExpWhy},
+       std::string(kExpBase) + "; σ_max = 0.007 as in §V-A; " + kExpScaling},
   };
   return kPresets;
 }
