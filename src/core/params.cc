@@ -4,17 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/text.h"
+
 namespace fb {
-namespace {
-
-std::string Num2Text(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string ParamSpec::RangeText() const {
   if (kind == ParamKind::kChoice) {
@@ -25,7 +18,7 @@ std::string ParamSpec::RangeText() const {
   if (kind == ParamKind::kBool) return "true or false";
   if (kind == ParamKind::kString) return "a non-empty name";
   std::string s = (min_exclusive || std::isinf(min)) ? "(" : "[";
-  s += Num2Text(min) + ", " + Num2Text(max);
+  s += NumberText(min) + ", " + NumberText(max);
   s += (max_exclusive || std::isinf(max)) ? ")" : "]";
   if (kind == ParamKind::kInteger) s = "a whole number in " + s;
   return s;

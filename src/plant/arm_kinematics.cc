@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/text.h"
+
 namespace fb {
 namespace {
 
@@ -20,12 +22,7 @@ double Wrap(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
+std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/text.h"
 #include "plant/model_files.h"
 #include "plant/mujoco_guard.h"
 
@@ -115,12 +116,7 @@ double Unwrap(double a, double ref) {
   return a + 2.0 * M_PI * std::round((ref - a) / (2.0 * M_PI));
 }
 
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
+std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 

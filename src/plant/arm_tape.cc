@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/text.h"
 #include "plant/mujoco_plant.h"
 
 namespace fb {
@@ -14,12 +15,7 @@ namespace {
 // interpolation between samples errs by ~(Δx)² w''/8, below a nanometre.
 constexpr double kRestSample_m = 1e-3;
 
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
+std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 

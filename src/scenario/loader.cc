@@ -10,6 +10,7 @@
 
 #include "control/registry.h"
 #include "core/errors.h"
+#include "core/text.h"
 #include "core/ticks.h"
 #include "scenario/json_strict.h"
 #include "scenario/scenario.h"
@@ -41,11 +42,7 @@ std::string Describe(const json& j) {
   }
 }
 
-std::string Number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string Number(double v) { return NumberText(v); }
 
 class Context {
  public:
