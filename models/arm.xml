@@ -43,7 +43,7 @@
   <worldbody>
     <light name="key" pos="0.1 -0.8 1.0" dir="0 0.6 -0.8" diffuse="0.8 0.8 0.8"/>
     <geom name="floor" type="plane" pos="0 0 -0.4" size="0.8 0.5 0.01" material="grid"/>
-    <camera name="side" pos="0.05 -1.45 -0.05" xyaxes="1 0 0 0 0 1"/>
+    <camera name="side" pos="0.05 -1.4 0.33" xyaxes="1 0 0 0 0.259 0.966"/>
     <geom name="pedestal" type="cylinder" fromto="-0.3 0 -0.4 -0.3 0 -0.33" size="0.06"
           material="steel"/>
 
