@@ -21,7 +21,7 @@ std::string Label(const Scenario& s) {
     std::snprintf(buf, sizeof(buf), "ahi(%g)", s.controller.values.Num("sigma"));
     return buf;
   }
-  if (t == "dahi") return "dahi(" + s.controller.values.Choice("mode") + ")";
+  if (!s.controller.mode.empty()) return t + "(" + s.controller.mode + ")";
   return t;
 }
 

@@ -78,8 +78,7 @@ ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunCont
   m["outcome"] = out;
   ordered_json ctl;
   ctl["type"] = s.controller.type;
-  if (FindParam(FindController(s.controller.type)->params(), "mode"))
-    ctl["mode"] = s.controller.values.Choice("mode");
+  if (!s.controller.mode.empty()) ctl["mode"] = s.controller.mode;
   ctl["preset"] = s.controller.preset;
   for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.values, T))
     ctl[k] = v;

@@ -59,8 +59,7 @@ std::string RunLog(const Scenario& s, const RunResult& r, int substeps,
 // "dahi exp (paper-sim)": the controller as the frame overlay names it.
 std::string ControllerLabel(const Scenario& s) {
   std::string label = s.controller.type;
-  if (FindParam(FindController(s.controller.type)->params(), "mode"))
-    label += " " + s.controller.values.Choice("mode");
+  if (!s.controller.mode.empty()) label += " " + s.controller.mode;
   if (!s.controller.preset.empty()) label += " (" + s.controller.preset + ")";
   return label;
 }
@@ -76,11 +75,9 @@ std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const RunOpt
   // Encoders beside the simulation thread, leaving it (and llvmpipe) a core.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   fs.encoder_threads = std::max(1, std::min(2, cores - 1));
-  const std::string model =
-      s.plant.values.Has("model") ? s.plant.values.Choice("model") : s.plant.type + " model";
   try {
-    return std::make_unique<FrameRecorder>(plant.model(), model, fs, s.period_s(), ticks,
-                                           folder->Path("frames"));
+    return std::make_unique<FrameRecorder>(plant.model(), s.plant.values.Choice("model"), fs,
+                                           s.period_s(), ticks, folder->Path("frames"));
   } catch (const InputError& e) {
     throw InputError(s.source + ": " + e.what());  // name the scenario file too
   }

@@ -223,6 +223,7 @@ ControllerSection ReadController(const Context& cx, const json& control, double 
     }
   }
   ReadTable(cx, obj, table, ptr, &c.values, {"type", "preset"});
+  if (FindParam(table, "mode")) c.mode = c.values.Choice("mode");
   const std::string err = entry->check(c.values, period_s);
   if (!err.empty()) {
     const auto colon = err.find(": ");

@@ -21,6 +21,7 @@ struct TypedSection {
 struct ControllerSection {
   std::string type;    // registry name
   std::string preset;  // "" when none
+  std::string mode;    // the value of its "mode" parameter; "" when it has none (HI, AHI)
   ParamValues values;
 };
 
