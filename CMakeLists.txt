@@ -32,14 +32,15 @@ else()
 endif()
 message(STATUS "forcebench: off-screen rendering (OSMesa + lodepng): ${FB_HAVE_RENDER}")
 
-# Version and build context, recorded in every metrics.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT FB_GIT_REVISION)
-  set(FB_GIT_REVISION "unknown")
-endif()
+# Version and build context, recorded in every metrics.json. The git revision is taken at
+# every build (scripts/git_revision.cmake), not at configure time.
 configure_file(src/core/build_info.h.in ${CMAKE_BINARY_DIR}/generated/core/build_info.h @ONLY)
+set(FB_REVISION_CC ${CMAKE_BINARY_DIR}/generated/core/git_revision.cc)
+add_custom_target(fb_git_revision
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${FB_REVISION_CC}
+                          -P ${CMAKE_SOURCE_DIR}/scripts/git_revision.cmake
+                  BYPRODUCTS ${FB_REVISION_CC}
+                  COMMENT "git revision")
 
 set(FB_WARNINGS -Wall -Wextra -Wpedantic)
 if(FB_WERROR)
@@ -62,6 +63,8 @@ function(fb_module name)
 endfunction()
 
 fb_module(core)
+target_sources(fb_core PRIVATE ${FB_REVISION_CC})
+add_dependencies(fb_core fb_git_revision)
 fb_module(control DEPS fb_core Eigen3::Eigen)
 fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)

@@ -172,7 +172,7 @@ void BM_EndToEnd(benchmark::State& state) {
   for (auto _ : state) {
     const fb::RunResult r = fb::RunScenario(s, opt);
     frames += r.frames_written;
-    seconds += r.metrics["context"]["frames"]["wall_time_s"].get<double>();
+    seconds += r.metrics["timing"]["frames"]["wall_time_s"].get<double>();
   }
   state.counters["frames_per_s"] = seconds > 0 ? frames / seconds : 0.0;
   state.counters["frames"] = static_cast<double>(frames) / static_cast<double>(state.iterations());

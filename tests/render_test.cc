@@ -106,16 +106,17 @@ TEST(Render, NeverChangesTheSimulation) {
   EXPECT_EQ(plain.series.ToCsv(), framed.series.ToCsv());
   EXPECT_EQ(test::ReadFile(plain.dir + "/timeseries.csv"),
             test::ReadFile(framed.dir + "/timeseries.csv"));
-  // Every metric but the timing context is the same.
+  // Every metric but timing and what frames were written is the same.
   nlohmann::ordered_json a = plain.metrics, b = framed.metrics;
-  a.erase("context");
-  b.erase("context");
+  a.erase("timing");
+  b.erase("timing");
+  b["context"].erase("frames");
   EXPECT_EQ(a.dump(), b.dump());
-  // The frames context: how many, and the end-to-end rate (a value, never a gate).
-  const auto& f = framed.metrics["context"]["frames"];
-  EXPECT_EQ(f["frames_written"].get<long long>(), 75);
-  EXPECT_GT(f["end_to_end_frames_per_s"].get<double>(), 0.0);
+  // The frames context: how many; their timing: the end-to-end rate (a value, never a gate).
+  EXPECT_EQ(framed.metrics["context"]["frames"]["frames_written"].get<long long>(), 75);
+  EXPECT_GT(framed.metrics["timing"]["frames"]["end_to_end_frames_per_s"].get<double>(), 0.0);
   EXPECT_FALSE(plain.metrics["context"].contains("frames"));
+  EXPECT_FALSE(plain.metrics["timing"].contains("frames"));
   fs::remove_all(dir);
 }
 

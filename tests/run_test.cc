@@ -22,12 +22,6 @@ std::string RunInto(const std::string& out, const std::string& extra = "") {
   return out + "/sim-slider-sine-dahi-exp";
 }
 
-json WithoutTiming(json m) {
-  for (const char* k : {"wall_time_s", "steps_per_second", "real_time_factor"})
-    m["context"].erase(k);
-  return m;
-}
-
 TEST(Run, WritesTheCompleteResultFolder) {
   const std::string dir = RunInto(test::TempDir("run"));
   for (const char* f :
@@ -44,8 +38,13 @@ TEST(Run, WritesTheCompleteResultFolder) {
   const json m = json::parse(test::ReadFile(dir + "/metrics.json"));
   EXPECT_EQ(m["outcome"]["status"], "completed");
   EXPECT_GT(m["force_true"]["contact"]["peak_force_N"].get<double>(), 30.0);
-  EXPECT_GT(m["context"]["steps_per_second"].get<double>(), 0.0);
-  EXPECT_GT(m["context"]["real_time_factor"].get<double>(), 0.0);
+  EXPECT_EQ(m["schema_version"], 2);
+  EXPECT_GT(m["timing"]["steps_per_second"].get<double>(), 0.0);
+  EXPECT_GT(m["timing"]["real_time_factor"].get<double>(), 0.0);
+  EXPECT_EQ(m["mujoco_warnings"]["count"], 0);
+  EXPECT_EQ(m["context"]["physics_steps"], 1250 * 8);
+  const std::string rev = m["context"]["git_revision"].get<std::string>();
+  EXPECT_GE(rev.size(), 7u) << rev;
   EXPECT_EQ(m["context"]["mujoco_version"], 222);
   EXPECT_EQ(m["controller"]["sigma_bound"].get<double>(), 0.8 / 1.8);
   // The model as simulated carries the scenario's values.
@@ -69,8 +68,13 @@ TEST(Run, SameScenarioSameSeedGivesIdenticalBytes) {
   const std::string a = RunInto(test::TempDir("det-a")), b = RunInto(test::TempDir("det-b"));
   for (const char* f : {"timeseries.csv", "scenario.resolved.json", "model.xml"})
     EXPECT_EQ(test::ReadFile(a + "/" + f), test::ReadFile(b + "/" + f)) << f;
-  EXPECT_EQ(WithoutTiming(json::parse(test::ReadFile(a + "/metrics.json"))),
-            WithoutTiming(json::parse(test::ReadFile(b + "/metrics.json"))));
+  // metrics.json is equal as it is, but for its timing block.
+  json ma = json::parse(test::ReadFile(a + "/metrics.json"));
+  json mb = json::parse(test::ReadFile(b + "/metrics.json"));
+  EXPECT_NE(ma["timing"], nullptr);
+  ma.erase("timing");
+  mb.erase("timing");
+  EXPECT_EQ(ma, mb);
 }
 
 TEST(Run, DifferentSeedWithNoiseGivesDifferentSeries) {

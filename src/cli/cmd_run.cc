@@ -25,6 +25,7 @@ struct RunArgs {
 int DoRun(const RunArgs& a) {
   // Everything is loaded and validated before the first run: bad input writes nothing.
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
+  std::vector<PreparedRun> prepared = PrepareAll(all);
   const bool tty = isatty(fileno(stderr));
   std::vector<SummaryRow> rows;
   int rc = kExitOk;
@@ -41,11 +42,12 @@ int DoRun(const RunArgs& a) {
         std::fflush(stderr);
       };
     }
-    const RunResult r = RunScenario(s, opt);
+    RunResult r = Simulate(prepared[i], opt);
+    WriteResult(s, r, a.out);
     if (tty && !a.quiet) std::fprintf(stderr, "\r\033[K");
     if (!a.quiet)
       std::fprintf(stderr, "[%zu/%zu] %s: %s (%.2f s wall) -> %s\n", i + 1, all.size(),
-                   s.name.c_str(), OutcomeName(r.outcome), r.wall_time_s, r.dir.c_str());
+                   s.name.c_str(), OutcomeName(r.outcome), r.timing.wall_time_s, r.dir.c_str());
     for (const std::string& note : r.notes)
       std::fprintf(stderr, "forcebench: %s: %s\n", s.name.c_str(), note.c_str());
     if (r.outcome != Outcome::kCompleted) {

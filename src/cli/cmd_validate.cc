@@ -21,6 +21,7 @@ void AddValidateCommand(CLI::App& app, int* exit_code) {
   cmd->callback([args, exit_code] {
     const std::vector<Scenario> all = LoadAll(args->scenarios, args->sets, args->only);
     for (const Scenario& s : all) {
+      Prepare(s);  // builds the plant once: what only the model can tell
       if (args->print)
         std::printf("%s\n", s.resolved.dump(2).c_str());
       else

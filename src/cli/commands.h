@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/run.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -18,10 +19,12 @@ void AddListCommand(CLI::App& app, int* exit_code);
 // Expands folders into the *.json files below them (sorted); keeps files as given.
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);
 // Loads every scenario of every file with the overrides; throws InputError on the first error.
-// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error. Each
-// scenario's plant is built once to check it.
+// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error, and so
+// is a run name that two files (or one file given twice) define.
 std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
                               const std::vector<std::string>& set_args,
                               const std::vector<std::string>& only = {});
+// Prepares every scenario (each plant built once, every pre-run check), before any runs.
+std::vector<PreparedRun> PrepareAll(const std::vector<Scenario>& scenarios);
 
 }  // namespace fb

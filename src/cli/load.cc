@@ -1,10 +1,9 @@
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "cli/commands.h"
 #include "core/errors.h"
-#include "record/renderer.h"
-#include "runner/plant_factory.h"
 
 namespace fb {
 
@@ -32,23 +31,26 @@ std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
   std::vector<Override> overrides;
   for (const std::string& s : set_args) overrides.push_back(ParseOverride(s));
   std::vector<Scenario> all;
+  std::map<std::string, std::string> source_of;  // run name -> the file it came from
   for (const std::string& p : ExpandScenarioPaths(paths)) {
-    std::vector<Scenario> v = LoadScenarioFile(p, overrides, only);
-    all.insert(all.end(), v.begin(), v.end());
-  }
-  if (all.empty() && !only.empty()) throw InputError("--only: no run matches the given patterns");
-  // Building each plant checks what only the model can tell (reachability of the arm's path,
-  // model files, names), before anything runs or is written.
-  for (const Scenario& s : all) {
-    const std::unique_ptr<Plant> plant = MakePlant(s);
-    try {
-      CheckFrameSettings(plant->model(), s.plant.values.Choice("model"),
-                         FrameSettingsFrom(s.outputs), s.period_s());
-    } catch (const InputError& e) {
-      throw InputError(s.source + ": " + e.what());
+    for (Scenario& s : LoadScenarioFile(p, overrides, only)) {
+      const auto [it, fresh] = source_of.emplace(s.name, s.source);
+      if (!fresh)
+        throw InputError(s.source + ": run \"" + s.name + "\" is also defined by " + it->second +
+                         "; run names must be unique within one invocation (they name the "
+                         "result folders)");
+      all.push_back(std::move(s));
     }
   }
+  if (all.empty() && !only.empty()) throw InputError("--only: no run matches the given patterns");
   return all;
+}
+
+std::vector<PreparedRun> PrepareAll(const std::vector<Scenario>& scenarios) {
+  std::vector<PreparedRun> out;
+  out.reserve(scenarios.size());
+  for (const Scenario& s : scenarios) out.push_back(Prepare(s));
+  return out;
 }
 
 }  // namespace fb

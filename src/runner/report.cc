@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/registry.h"
@@ -50,10 +51,7 @@ ordered_json StatsJson(const SeriesStats& s) {
 
 ordered_json WindowJson(const Window& w) { return ordered_json::array({w.t0_s, w.t1_s}); }
 
-}  // namespace
-
-ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunContext& cx) {
-  const double T = s.period_s();
+MetricsConfig ConfigOf(const Scenario& s) {
   const double duration = s.task.Num("duration_s");
   const double t_track = s.task.Num("tracking_start_s");
   MetricsConfig cfg;
@@ -62,19 +60,48 @@ ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunCont
   cfg.contact = Window{0.0, t_track};
   cfg.tracking =
       Window{std::min(duration, t_track + s.metrics.Num("settling_allowance_s")), duration};
-  cfg.period_s = T;
+  cfg.period_s = s.period_s();
+  return cfg;
+}
 
-  const std::vector<double> t = series.Column("t_s");
-  const std::vector<double> f_d = series.Column("f_d_N");
+// The approach: from the start until the first true contact (all of the contact window when
+// the tool never touched), where |Δf| is as large as it gets.
+Window ApproachOf(const ForceMetrics& truth, const MetricsConfig& cfg) {
+  return Window{
+      0.0, std::isfinite(truth.contact.t_contact_s) ? truth.contact.t_contact_s : cfg.contact.t1_s};
+}
 
+}  // namespace
+
+void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
+                       RunResult* r) {
+  const MetricsConfig cfg = ConfigOf(s);
+  const std::vector<double> t = r->series.Column("t_s");
+  const std::vector<double> f_d = r->series.Column("f_d_N");
+  r->force_true = ComputeForceMetrics(t, r->series.Column("f_true_N"), f_d, cfg);
+  r->force_measured = ComputeForceMetrics(t, r->series.Column("f_meas_N"), f_d, cfg);
+  const Window approach = ApproachOf(r->force_true, cfg);
+  r->telemetry.clear();
+  for (const std::string& name : telemetry_names) {
+    const std::vector<double> x = r->series.Column(name);
+    r->telemetry.push_back(TelemetryStats{name, StatsOver(t, x, approach),
+                                          StatsOver(t, x, cfg.contact),
+                                          StatsOver(t, x, cfg.tracking)});
+  }
+}
+
+ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
+                         const std::vector<std::string>& effort_names) {
+  const double T = s.period_s();
+  const MetricsConfig cfg = ConfigOf(s);
   ordered_json m;
-  m["schema_version"] = kSchemaVersion;
+  m["schema_version"] = kMetricsSchemaVersion;
   m["name"] = s.name;
   ordered_json out;
-  out["status"] = cx.outcome;
-  out["tick"] = cx.end_tick;
-  out["t_s"] = cx.end_time_s;
-  out["reason"] = cx.reason;
+  out["status"] = OutcomeName(r.outcome);
+  out["tick"] = r.end_tick;
+  out["t_s"] = TickTime(r.end_tick, T);
+  out["reason"] = r.reason;
   m["outcome"] = out;
   ordered_json ctl;
   ctl["type"] = s.controller.type;
@@ -83,51 +110,66 @@ ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunCont
   for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.values, T))
     ctl[k] = v;
   m["controller"] = ctl;
-  const ForceMetrics truth = ComputeForceMetrics(t, series.Column("f_true_N"), f_d, cfg);
-  // The approach: from the start until the first true contact (all of the contact window when
-  // the tool never touched), where |Δf| is as large as it gets.
-  const Window approach{
-      0.0, std::isfinite(truth.contact.t_contact_s) ? truth.contact.t_contact_s : cfg.contact.t1_s};
   ordered_json windows;
-  windows["approach_s"] = WindowJson(approach);
+  windows["approach_s"] = WindowJson(ApproachOf(r.force_true, cfg));
   windows["contact_s"] = WindowJson(cfg.contact);
   windows["tracking_s"] = WindowJson(cfg.tracking);
   m["windows"] = windows;
-  m["force_true"] = ForceJson(truth);
-  m["force_measured"] = ForceJson(ComputeForceMetrics(t, series.Column("f_meas_N"), f_d, cfg));
+  m["force_true"] = ForceJson(r.force_true);
+  m["force_measured"] = ForceJson(r.force_measured);
 
-  ordered_json tel;
-  for (const std::string& name : cx.telemetry_names) {
-    const std::vector<double> x = series.Column(name);
+  ordered_json tel = ordered_json::object();
+  for (const TelemetryStats& ts : r.telemetry) {
     ordered_json w;
-    w["approach"] = StatsJson(StatsOver(t, x, approach));
-    w["contact"] = StatsJson(StatsOver(t, x, cfg.contact));
-    w["tracking"] = StatsJson(StatsOver(t, x, cfg.tracking));
-    tel[name] = w;
+    w["approach"] = StatsJson(ts.approach);
+    w["contact"] = StatsJson(ts.contact);
+    w["tracking"] = StatsJson(ts.tracking);
+    tel[ts.name] = w;
   }
   m["telemetry"] = tel;
-  ordered_json eff;
-  for (const std::string& name : cx.effort_names)
-    eff["peak_" + name] = PeakAbs(series.Column(name));
+  ordered_json eff = ordered_json::object();
+  for (const std::string& name : effort_names) eff["peak_" + name] = PeakAbs(r.series.Column(name));
   m["effort"] = eff;
+  ordered_json warn;
+  warn["count"] = r.mujoco_warnings.size();
+  warn["messages"] = r.mujoco_warnings;
+  m["mujoco_warnings"] = warn;
 
   ordered_json c;
-  c["schema_version"] = kSchemaVersion;
   c["forcebench_version"] = kVersion;
-  c["git_revision"] = kGitRevision;
+  c["git_revision"] = GitRevision();
   c["mujoco_version"] = mj_version();
   c["build_type"] = kBuildType;
   c["compiler"] = kCompiler;
   c["seed"] = s.seed;
-  c["ticks"] = series.rows();
-  c["substeps_per_tick"] = cx.substeps;
-  c["physics_steps"] = cx.physics_steps;
-  c["wall_time_s"] = cx.wall_time_s;
-  const double simulated = static_cast<double>(series.rows()) * T;
-  c["steps_per_second"] = cx.wall_time_s > 0 ? cx.physics_steps / cx.wall_time_s : 0.0;
-  c["real_time_factor"] = cx.wall_time_s > 0 ? simulated / cx.wall_time_s : 0.0;
+  c["ticks"] = r.series.rows();
+  c["substeps_per_tick"] = substeps;
+  c["physics_steps"] = r.timing.physics_steps;
   m["context"] = c;
+  ordered_json timing;
+  timing["wall_time_s"] = r.timing.wall_time_s;
+  timing["steps_per_second"] = r.timing.steps_per_second;
+  timing["real_time_factor"] = r.timing.real_time_factor;
+  m["timing"] = timing;
   return m;
+}
+
+ordered_json FramesContextJson(const FrameStats& f, const std::string& video) {
+  ordered_json j;
+  j["frames_written"] = f.frames_written;
+  j["folder"] = "frames";
+  j["video"] = video.empty() ? ordered_json(nullptr) : ordered_json(video);
+  return j;
+}
+
+ordered_json FramesTimingJson(const FrameStats& f) {
+  // End to end (simulation, rendering, encoding, writing), and per frame.
+  ordered_json j;
+  j["end_to_end_frames_per_s"] = f.frames_per_s;
+  j["wall_time_s"] = f.wall_time_s;
+  j["render_s_per_frame"] = f.render_s_per_frame;
+  j["encode_s_per_frame"] = f.encode_s_per_frame;
+  return j;
 }
 
 }  // namespace fb

@@ -1,27 +1,32 @@
-// Builds metrics.json (SPEC §7) from a run's recorded series.
+// metrics.json (SPEC §7) from a run's typed record. Everything but the "timing" block is a
+// deterministic function of the scenario, seed and binary, so two runs compare equal as they
+// are; "timing" holds the wall-clock figures.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "record/series.h"
+#include "record/renderer.h"
+#include "runner/run.h"
 #include "scenario/scenario.h"
 
 namespace fb {
 
-struct RunContext {
-  std::string outcome;  // "completed" | "diverged" | "invalid_output"
-  long long end_tick = 0;
-  double end_time_s = 0.0;
-  std::string reason;
-  double wall_time_s = 0.0;
-  long long physics_steps = 0;
-  int substeps = 0;
-  std::vector<std::string> telemetry_names;  // controller telemetry columns
-  std::vector<std::string> effort_names;     // actuator effort columns
-};
+// Version of the metrics.json layout. 2: timing split from context into its own block; the
+// run's MuJoCo warnings in "mujoco_warnings"; the git revision taken at build time.
+inline constexpr int kMetricsSchemaVersion = 2;
 
-nlohmann::ordered_json BuildMetrics(const Scenario& s, const Series& series, const RunContext& cx);
+// Fills r->force_true, r->force_measured and r->telemetry from r->series.
+void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
+                       RunResult* r);
+
+// The metrics.json document of r (after ComputeRunMetrics).
+nlohmann::ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
+                                   const std::vector<std::string>& effort_names);
+
+// The frames entries: what was written (context) and how long it took (timing).
+nlohmann::ordered_json FramesContextJson(const FrameStats& f, const std::string& video);
+nlohmann::ordered_json FramesTimingJson(const FrameStats& f);
 
 }  // namespace fb

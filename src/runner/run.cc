@@ -3,18 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
+#include <stdexcept>
 #include <thread>
 
-#include "control/registry.h"
 #include "core/errors.h"
 #include "plant/mujoco_guard.h"
 #include "record/renderer.h"
 #include "record/result_folder.h"
-#include "runner/plant_factory.h"
-#include "runner/reference.h"
+#include "runner/prepared.h"
 #include "runner/report.h"
-#include "sensing/sensor_model.h"
 
 namespace fb {
 
@@ -26,6 +23,8 @@ const char* OutcomeName(Outcome o) {
       return "diverged";
     case Outcome::kInvalidOutput:
       return "invalid_output";
+    case Outcome::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -40,22 +39,6 @@ const std::vector<std::string>& BaseColumns() {
   return kCols;
 }
 
-std::string RunLog(const Scenario& s, const RunResult& r, int substeps,
-                   const std::vector<std::string>& warnings) {
-  std::ostringstream os;
-  os << "scenario " << s.name << " (from " << s.source << ")\n"
-     << "seed " << s.seed << ", period " << s.period_s() << " s, timestep " << s.timestep_s()
-     << " s, " << substeps << " substeps per tick\n"
-     << "outcome " << OutcomeName(r.outcome) << " at tick " << r.end_tick;
-  if (!r.reason.empty()) os << ": " << r.reason;
-  os << "\nwall time " << r.wall_time_s << " s\n";
-  if (r.frames_written > 0) os << "frames written: " << r.frames_written << "\n";
-  for (const std::string& n : r.notes) os << "note: " << n << "\n";
-  os << "MuJoCo warnings: " << warnings.size() << "\n";
-  for (const std::string& w : warnings) os << "  " << w << "\n";
-  return os.str();
-}
-
 // "dahi exp (paper-sim)": the controller as the frame overlay names it.
 std::string ControllerLabel(const Scenario& s) {
   std::string label = s.controller.type;
@@ -64,80 +47,77 @@ std::string ControllerLabel(const Scenario& s) {
   return label;
 }
 
+bool WantsFrames(const Scenario& s, const RunOptions& opt) {
+  return opt.frames || opt.video || s.outputs.Bool("frames") || s.outputs.Bool("video");
+}
+
 // The frame recorder, when frames are asked for and there is a result folder to put them in.
-std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const RunOptions& opt,
-                                                 const Plant& plant, const ResultFolder* folder,
-                                                 Tick ticks) {
-  const ParamValues& o = s.outputs;
-  if (!(opt.frames || opt.video || o.Bool("frames") || o.Bool("video")) || !folder) return nullptr;
-  FrameSettings fs = FrameSettingsFrom(o);
+std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const Plant& plant,
+                                                 const ResultFolder& folder, Tick ticks) {
+  FrameSettings fs = FrameSettingsFrom(s.outputs);
   fs.controller = ControllerLabel(s);
   // Encoders beside the simulation thread, leaving it (and llvmpipe) a core.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   fs.encoder_threads = std::max(1, std::min(2, cores - 1));
   try {
     return std::make_unique<FrameRecorder>(plant.model(), s.plant.values.Choice("model"), fs,
-                                           s.period_s(), ticks, folder->Path("frames"));
+                                           s.period_s(), ticks, folder.Path("frames"));
   } catch (const InputError& e) {
     throw InputError(s.source + ": " + e.what());  // name the scenario file too
   }
 }
 
-nlohmann::ordered_json FramesJson(const FrameStats& f, const std::string& video) {
-  nlohmann::ordered_json j;
-  j["frames_written"] = f.frames_written;
-  j["folder"] = "frames";
-  j["video"] = video.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(video);
-  // Timing context: end to end (simulation, rendering, encoding, writing), and per frame.
-  j["end_to_end_frames_per_s"] = f.frames_per_s;
-  j["wall_time_s"] = f.wall_time_s;
-  j["render_s_per_frame"] = f.render_s_per_frame;
-  j["encode_s_per_frame"] = f.encode_s_per_frame;
-  return j;
-}
-
 }  // namespace
 
-RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
-  InstallMujocoHandlers();
-  TakeMujocoWarnings();  // start this run's log clean
+RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
+  PreparedRunImpl& p = *prepared.impl_;
+  if (p.simulated) throw std::logic_error("a PreparedRun is simulated at most once");
+  p.simulated = true;
+  const Scenario& s = p.scenario;
+  Plant& plant = *p.plant;
+  Controller& ctrl = *p.controller;
+  SensorModel& sensor = *p.sensor;
+  const TaskReference& ref = p.reference;
+  TakeMujocoWarnings();  // from here on, this thread's warnings belong to this run
   RunResult r;
   r.name = s.name;
+  r.mujoco_warnings = p.warnings;
 
   // Configure: everything is allocated here, before the loop.
-  std::unique_ptr<ResultFolder> folder;
-  if (opt.write) folder = std::make_unique<ResultFolder>(opt.out_dir + "/" + s.name);
-  std::unique_ptr<Plant> plant = MakePlant(s);
-  const ControllerEntry* entry = FindController(s.controller.type);
-  std::unique_ptr<Controller> ctrl = entry->make(s.controller.values, s.period_s());
-  SensorModel sensor(SensorParamsFrom(s.sensor), s.period_s(), s.seed);
-  const TaskReference ref = TaskReferenceFrom(s.task);
   const double T = s.period_s();
-  const Tick ticks = TicksIn(s.task.Num("duration_s"), T);
-  const int substeps = static_cast<int>(ExactRatio(T, s.timestep_s()));
-
+  const Tick ticks = p.ticks;
   std::vector<std::string> cols = BaseColumns();
-  const std::vector<std::string>& tel_names = ctrl->TelemetryNames();
-  const std::vector<std::string>& extra_names = plant->ExtraNames();
+  const std::vector<std::string>& tel_names = ctrl.TelemetryNames();
+  const std::vector<std::string>& extra_names = plant.ExtraNames();
   cols.insert(cols.end(), tel_names.begin(), tel_names.end());
   cols.insert(cols.end(), extra_names.begin(), extra_names.end());
   r.series = Series(cols, static_cast<std::size_t>(ticks));
   std::vector<double> row(cols.size(), 0.0);
-  std::unique_ptr<FrameRecorder> frames = MakeFrameRecorder(s, opt, *plant, folder.get(), ticks);
+  std::unique_ptr<ResultFolder> folder;
+  std::unique_ptr<FrameRecorder> frames;
+  if (WantsFrames(s, opt) && opt.write) {
+    folder = std::make_unique<ResultFolder>(opt.out_dir + "/" + s.name);
+    frames = MakeFrameRecorder(s, plant, *folder, ticks);
+  }
   const auto sigma_it = std::find(tel_names.begin(), tel_names.end(), "sigma");
   const std::ptrdiff_t sigma_col = sigma_it == tel_names.end() ? -1 : sigma_it - tel_names.begin();
 
-  ctrl->Reset();
+  ctrl.Reset();
   sensor.Reset();
-  plant->Reset();
-  const double z_d = plant->InitialZ();
+  plant.Reset();
+  const double z_d = plant.InitialZ();
   const auto t_start = std::chrono::steady_clock::now();
   long long steps = 0;
   const Tick progress_every = std::max<Tick>(1, ticks / 100);
 
   for (Tick k = 0; k < ticks; ++k) {
+    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+      r.outcome = Outcome::kInterrupted;
+      r.reason = "interrupted before tick " + std::to_string(k);
+      break;
+    }
     const double t = TickTime(k, T);
-    const PlantReading pr = plant->Read();
+    const PlantReading pr = plant.Read();
     const double f_meas = sensor.Sample(pr.f_sensor_N);
     ControlInput in;
     in.t_s = t;
@@ -145,30 +125,30 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
     in.f_d_N = ref.ForceAt(t);
     in.x_d_m = ref.XAt(t);
     in.z_d_m = z_d;
-    const ControlOutput out = ctrl->Update(in);
+    const ControlOutput out = ctrl.Update(in);
 
-    double* p = row.data();
-    *p++ = t;
-    *p++ = pr.f_true_N;
-    *p++ = f_meas;
-    *p++ = in.f_d_N;
-    *p++ = in.x_d_m;
-    *p++ = in.z_d_m;
-    *p++ = out.x_c_m;
-    *p++ = out.z_c_m;
-    *p++ = pr.x_m;
-    *p++ = pr.z_m;
-    *p++ = static_cast<double>(out.status);
-    const double* tel = ctrl->Telemetry();
-    for (std::size_t i = 0; i < tel_names.size(); ++i) *p++ = tel[i];
-    const double* extra = plant->Extras();
-    for (std::size_t i = 0; i < extra_names.size(); ++i) *p++ = extra[i];
+    double* c = row.data();
+    *c++ = t;
+    *c++ = pr.f_true_N;
+    *c++ = f_meas;
+    *c++ = in.f_d_N;
+    *c++ = in.x_d_m;
+    *c++ = in.z_d_m;
+    *c++ = out.x_c_m;
+    *c++ = out.z_c_m;
+    *c++ = pr.x_m;
+    *c++ = pr.z_m;
+    *c++ = static_cast<double>(out.status);
+    const double* tel = ctrl.Telemetry();
+    for (std::size_t i = 0; i < tel_names.size(); ++i) *c++ = tel[i];
+    const double* extra = plant.Extras();
+    for (std::size_t i = 0; i < extra_names.size(); ++i) *c++ = extra[i];
     r.series.AddRow(row.data());
     r.end_tick = k;
     // The frame shows the state at t_k (after tick k-1), read only, with this row's values.
     if (frames && frames->Due(k))
-      frames->Capture(plant->data(), FrameText{t, pr.f_true_N, in.f_d_N,
-                                               sigma_col >= 0 ? tel[sigma_col] : std::nan("")});
+      frames->Capture(plant.data(), FrameText{t, pr.f_true_N, in.f_d_N,
+                                              sigma_col >= 0 ? tel[sigma_col] : std::nan("")});
 
     if (out.status != ControlStatus::kOk) {
       r.outcome = Outcome::kInvalidOutput;
@@ -178,8 +158,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
       break;
     }
     const AdvanceResult adv =
-        plant->Advance(k, out.x_c_m, out.z_c_m, PathState{in.x_d_m, ref.SpeedAt(t)});
-    steps += substeps;
+        plant.Advance(k, out.x_c_m, out.z_c_m, PathState{in.x_d_m, ref.SpeedAt(t)});
+    steps += p.substeps;
     if (!adv.ok) {
       r.outcome = Outcome::kDiverged;
       r.reason = adv.reason + " during tick " + std::to_string(k);
@@ -187,7 +167,13 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
     }
     if (opt.progress && k % progress_every == 0) opt.progress(k, ticks);
   }
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  r.timing.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  r.timing.physics_steps = steps;
+  if (r.timing.wall_time_s > 0) {
+    r.timing.steps_per_second = static_cast<double>(steps) / r.timing.wall_time_s;
+    r.timing.real_time_factor = static_cast<double>(r.series.rows()) * T / r.timing.wall_time_s;
+  }
   if (opt.progress) opt.progress(ticks, ticks);
   FrameStats frame_stats;
   std::string video;
@@ -203,29 +189,23 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
         r.notes.push_back(why);
     }
   }
+  const std::vector<std::string> late = TakeMujocoWarnings();
+  r.mujoco_warnings.insert(r.mujoco_warnings.end(), late.begin(), late.end());
+  r.model_xml = plant.ModelXml();
 
-  RunContext cx;
-  cx.outcome = OutcomeName(r.outcome);
-  cx.end_tick = r.end_tick;
-  cx.end_time_s = TickTime(r.end_tick, T);
-  cx.reason = r.reason;
-  cx.wall_time_s = r.wall_time_s;
-  cx.physics_steps = steps;
-  cx.substeps = substeps;
-  cx.telemetry_names = tel_names;
-  cx.effort_names = plant->EffortNames();
-  r.metrics = BuildMetrics(s, r.series, cx);
-  if (frames) r.metrics["context"]["frames"] = FramesJson(frame_stats, video);
-
-  if (folder) {
-    const std::vector<std::string> warnings = TakeMujocoWarnings();
-    folder->Write("scenario.resolved.json", s.resolved.dump(2) + "\n");
-    folder->Write("model.xml", plant->ModelXml());
-    folder->Write("timeseries.csv", r.series.ToCsv());
-    folder->Write("run.log", RunLog(s, r, substeps, warnings));
-    folder->Write("metrics.json", r.metrics.dump(2) + "\n");  // last: marks the run complete
-    r.dir = folder->dir();
+  ComputeRunMetrics(s, tel_names, &r);
+  r.metrics = MetricsJson(s, r, p.substeps, plant.EffortNames());
+  if (frames) {
+    r.metrics["context"]["frames"] = FramesContextJson(frame_stats, video);
+    r.metrics["timing"]["frames"] = FramesTimingJson(frame_stats);
   }
+  return r;
+}
+
+RunResult RunScenario(const Scenario& s, const RunOptions& opt) {
+  PreparedRun p = Prepare(s);
+  RunResult r = Simulate(p, opt);
+  if (opt.write) WriteResult(s, r, opt.out_dir);
   return r;
 }
 

@@ -1,18 +1,25 @@
-// One scenario run: the lock-step loop (SPEC §5) and its result folder (SPEC §8).
+// One scenario run as three separate steps (SPEC §5, §8): Prepare (build and check everything,
+// throws on bad input), Simulate (the lock-step loop; its outcome is a value, never an
+// exception) and WriteResult (the result folder, metrics.json last). A sweep runner or a CI
+// gate calls them in one process; different runs may be prepared and simulated on different
+// threads at once (each run owns its model, data, controller and sensor).
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/ticks.h"
+#include "metrics/force_metrics.h"
 #include "record/series.h"
 #include "scenario/scenario.h"
 
 namespace fb {
 
-enum class Outcome { kCompleted, kDiverged, kInvalidOutput };
+enum class Outcome { kCompleted, kDiverged, kInvalidOutput, kInterrupted };
 const char* OutcomeName(Outcome o);
 
 struct RunOptions {
@@ -22,23 +29,80 @@ struct RunOptions {
   bool video = false;               // frames plus video.mp4 (also when /outputs/video is true)
   // Called now and then with (tick, total ticks); for a progress line.
   std::function<void(Tick, Tick)> progress;
+  // When set and it becomes true, the run stops at the next tick boundary with outcome
+  // kInterrupted (e.g. from a signal handler).
+  const std::atomic<bool>* stop = nullptr;
 };
 
+// Statistics of one telemetry column over the metric windows.
+struct TelemetryStats {
+  std::string name;  // column name, e.g. "sigma"
+  SeriesStats approach, contact, tracking;
+};
+
+// Wall-clock facts of a run; they differ between two runs of the same scenario and are kept
+// apart from everything else (metrics.json's "timing" block).
+struct RunTiming {
+  double wall_time_s = 0.0;  // the simulation loop
+  long long physics_steps = 0;
+  double steps_per_second = 0.0;
+  double real_time_factor = 0.0;  // simulated seconds per wall second
+};
+
+// The typed record of one simulated run. Every field is deterministic for a given scenario,
+// seed and binary, except timing (and the frame timing inside metrics["timing"]).
 struct RunResult {
   std::string name;
   Outcome outcome = Outcome::kCompleted;
   Tick end_tick = 0;   // the last tick recorded
   std::string reason;  // why it did not complete
+  ForceMetrics force_true;
+  ForceMetrics force_measured;
+  std::vector<TelemetryStats> telemetry;
+  std::vector<std::string> mujoco_warnings;  // MuJoCo warnings of this run only
+  RunTiming timing;
   Series series;
-  nlohmann::ordered_json metrics;
-  std::string dir;  // the result folder, when written
-  double wall_time_s = 0.0;
+  std::string model_xml;           // the MJCF as simulated
+  nlohmann::ordered_json metrics;  // metrics.json (SPEC §7)
+  std::string dir;                 // the result folder, once written
   long long frames_written = 0;    // PNG frames in <dir>/frames/
   std::vector<std::string> notes;  // for the user, e.g. why there is no video
 };
 
-// Runs s. Setup errors (bad model, unwritable folder) throw InputError; a run that diverges
-// returns with outcome kDiverged and its metrics say so.
+class PreparedRunImpl;
+
+// A scenario whose plant, controller and sensor are built and checked: reachability of the
+// arm's path, model files and names, frame settings. Movable, not copyable; simulated once.
+class PreparedRun {
+ public:
+  PreparedRun(PreparedRun&&) noexcept;
+  PreparedRun& operator=(PreparedRun&&) noexcept;
+  ~PreparedRun();
+
+  const Scenario& scenario() const;
+
+ private:
+  friend PreparedRun Prepare(const Scenario& s);
+  friend RunResult Simulate(PreparedRun& p, const RunOptions& opt);
+  explicit PreparedRun(std::unique_ptr<PreparedRunImpl> impl);
+  std::unique_ptr<PreparedRunImpl> impl_;
+};
+
+// Builds everything the run needs. Throws InputError (naming the scenario file and the JSON
+// pointer) when the scenario cannot run: a missing model, an unreachable path, bad frames.
+PreparedRun Prepare(const Scenario& s);
+
+// Runs the lock-step loop once. A run that diverges, is interrupted or produces a non-finite
+// command returns with that outcome. Frames, when asked for, go to
+// <opt.out_dir>/<name>/frames/ (opt.write must then be true). Throws InputError only for
+// output problems (an unwritable frames folder); a PreparedRun is simulated at most once.
+RunResult Simulate(PreparedRun& p, const RunOptions& opt);
+
+// Writes <out_dir>/<name>/: scenario.resolved.json, model.xml, timeseries.csv, run.log and,
+// last, metrics.json. Throws InputError naming the folder when it cannot be written.
+void WriteResult(const Scenario& s, RunResult& r, const std::string& out_dir);
+
+// Prepare, Simulate and (when opt.write) WriteResult in one call.
 RunResult RunScenario(const Scenario& s, const RunOptions& opt);
 
 }  // namespace fb

@@ -1,0 +1,42 @@
+#include "control/registry.h"
+#include "core/errors.h"
+#include "plant/mujoco_guard.h"
+#include "record/renderer.h"
+#include "runner/plant_factory.h"
+#include "runner/prepared.h"
+#include "runner/run.h"
+
+namespace fb {
+
+PreparedRun::PreparedRun(std::unique_ptr<PreparedRunImpl> impl) : impl_(std::move(impl)) {}
+PreparedRun::PreparedRun(PreparedRun&&) noexcept = default;
+PreparedRun& PreparedRun::operator=(PreparedRun&&) noexcept = default;
+PreparedRun::~PreparedRun() = default;
+
+const Scenario& PreparedRun::scenario() const { return impl_->scenario; }
+
+PreparedRun Prepare(const Scenario& s) {
+  InstallMujocoHandlers();
+  TakeMujocoWarnings();  // whatever an earlier call on this thread left belongs to no run
+  auto p = std::make_unique<PreparedRunImpl>();
+  p->scenario = s;
+  const double T = s.period_s();
+  p->ticks = TicksIn(s.task.Num("duration_s"), T);
+  p->substeps = static_cast<int>(ExactRatio(T, s.timestep_s()));
+  // Building the plant checks what only the model can tell (model files, names, the arm's
+  // reach along the whole path).
+  p->plant = MakePlant(s);
+  try {
+    CheckFrameSettings(p->plant->model(), s.plant.values.Choice("model"),
+                       FrameSettingsFrom(s.outputs), T);
+  } catch (const InputError& e) {
+    throw InputError(s.source + ": " + e.what());
+  }
+  p->controller = FindController(s.controller.type)->make(s.controller.values, T);
+  p->sensor = std::make_unique<SensorModel>(SensorParamsFrom(s.sensor), T, s.seed);
+  p->reference = TaskReferenceFrom(s.task);
+  p->warnings = TakeMujocoWarnings();
+  return PreparedRun(std::move(p));
+}
+
+}  // namespace fb
