@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "plant/registry.h"
 #include "record/renderer.h"
-#include "runner/plant_factory.h"
 #include "runner/run.h"
-#include "scenario/scenario.h"
+#include "runner/schema.h"
 
 namespace {
 
@@ -161,9 +161,9 @@ BENCHMARK(BM_CapturePipeline)
 // A real run (plane, HI) with a 640x480 frame at every control tick (250 per simulated
 // second): frames per second of wall time, end to end.
 void BM_EndToEnd(benchmark::State& state) {
-  fb::Scenario s = PlaneHi(
-      {fb::ParseOverride("/task/duration_s=0.4"), fb::ParseOverride("/task/tracking_start_s=0.2")});
-  s.outputs.SetNum("frames_per_s", 250.0);
+  fb::Scenario s = PlaneHi({fb::ParseOverride("/task/duration_s=0.4"),
+                            fb::ParseOverride("/task/tracking_start_s=0.2"),
+                            fb::ParseOverride("/outputs/frames_per_s=250")});
   fb::RunOptions opt;
   opt.out_dir = BenchDir("e2e");
   opt.frames = true;

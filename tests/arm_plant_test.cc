@@ -13,13 +13,16 @@
 #include "core/errors.h"
 #include "plant/model_files.h"
 #include "plant/mujoco_guard.h"
+#include "plant/registry.h"
 #include "plant/tape_model.h"
-#include "runner/plant_factory.h"
+#include "support/mujoco_test.h"
 #include "support/suite.h"
 #include "support/test_support.h"
 
 namespace fb {
 namespace {
+
+class ArmPlantTest : public test::MujocoTest {};
 
 void ExpectNoMujocoWarnings(const mjData* d) {
   const std::vector<std::string> w = TakeMujocoWarnings();
@@ -43,7 +46,7 @@ void Hold(ArmPlant* p, Tick* k, int n, double x, double z) {
   }
 }
 
-TEST(ArmPlant, KinematicsAndDynamicsMatchMujoco) {
+TEST_F(ArmPlantTest, KinematicsAndDynamicsMatchMujoco) {
   const Scenario s = ArmScenario("plane");
   auto plant = MakeArm(s);
   const mjModel* m = plant->model();
@@ -119,7 +122,7 @@ StepResponse StepDownInZ(const std::string& gains) {
 // (15 %, 25 ms for the same step on the linear slider). The per-joint servos' different speeds
 // move x by up to 1 mm on the way (measured 0.67 mm), the inertia-matrix gains by 0.15 mm.
 // Both end within 0.1 mm (Coulomb friction's dead band).
-TEST(ArmPlant, ServoSettlesAfterAStepInZ) {
+TEST_F(ArmPlantTest, ServoSettlesAfterAStepInZ) {
   const StepResponse pj = StepDownInZ("per_joint");
   EXPECT_LT(pj.settle_s, 0.040);
   EXPECT_LT(pj.undershoot_m, 0.2 * 0.01);
@@ -143,7 +146,7 @@ Press PressAt(const std::string& surface, double x, double depth) {
   auto plant = MakeArm(s);
   plant->Reset();
   Tick k = 0;
-  const double z_surface = plant->InitialZ() - s.task.Num("initial_gap_m");
+  const double z_surface = plant->InitialZ() - s.task.initial_gap_m;
   Hold(plant.get(), &k, 375, x, z_surface - depth);
   const PlantReading r = plant->Read();
   const double plate_z = plant->Extras()[6];  // first workpiece extra: plate_z_m
@@ -154,7 +157,7 @@ Press PressAt(const std::string& surface, double x, double depth) {
 // The arm pressing statically on the plate (k_e constant, 4000 N/m): force over the plate's
 // displacement and over the tool's displacement (which adds the contact's compliance) are k_e
 // within 1 %, on the plane, on the slope and on a flank of the sine.
-TEST(ArmPlant, PressingStaticallyMeasuresKeWithinOnePercent) {
+TEST_F(ArmPlantTest, PressingStaticallyMeasuresKeWithinOnePercent) {
   const double k_e = 4000.0;
   for (const auto& [surface, x] :
        {std::pair<std::string, double>{"plane", 0.0}, {"slope", 0.1}, {"sine", 0.0125}}) {
@@ -175,7 +178,7 @@ TEST(ArmPlant, PressingStaticallyMeasuresKeWithinOnePercent) {
   }
 }
 
-TEST(ArmPlant, AnUnreachableCommandEndsTheTickWithAReason) {
+TEST_F(ArmPlantTest, AnUnreachableCommandEndsTheTickWithAReason) {
   const Scenario s = ArmScenario("plane");
   auto plant = MakeArm(s);
   plant->Reset();
@@ -196,7 +199,7 @@ TEST(ArmPlant, AnUnreachableCommandEndsTheTickWithAReason) {
 // A run whose command leaves the workspace ends as diverged, with the reason. At x = 0.1 m the
 // tool tilts forwards above the surface and backwards below it; the tilt limit is set just
 // above what the checked band needs (no reach margin), and AHI σ = 0.05 overshoots below it.
-TEST(ArmPlant, ARunWhoseCommandLeavesTheWorkspaceEndsAsDiverged) {
+TEST_F(ArmPlantTest, ARunWhoseCommandLeavesTheWorkspaceEndsAsDiverged) {
   const std::vector<std::string> sets = {"/task/path_start_x_m=0.1", "/task/duration_s=2",
                                          "/task/tracking_start_s=2", "/plant/reach_margin_m=0"};
   const auto arm = MakeArm(ArmScenario("plane", sets));
@@ -216,10 +219,9 @@ TEST(ArmPlant, ARunWhoseCommandLeavesTheWorkspaceEndsAsDiverged) {
   EXPECT_NE(r.reason.find("the command is unreachable"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("tilted"), std::string::npos) << r.reason;
   EXPECT_EQ(r.metrics["outcome"]["status"], "diverged");
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
-TEST(ArmPlant, AnUnreachablePathIsALoadErrorNamingItsJsonPath) {
+TEST_F(ArmPlantTest, AnUnreachablePathIsALoadErrorNamingItsJsonPath) {
   struct Case {
     std::string set, pointer, text;
   };
@@ -240,11 +242,10 @@ TEST(ArmPlant, AnUnreachablePathIsALoadErrorNamingItsJsonPath) {
       EXPECT_NE(msg.find(c.text), std::string::npos) << msg;
     }
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
 // The sine plate is a row of boxes whose top faces are chords of the profile.
-TEST(ArmPlant, TheSinePlateFollowsTheProfile) {
+TEST_F(ArmPlantTest, TheSinePlateFollowsTheProfile) {
   const Scenario s = ArmScenario("sine");
   auto plant = MakeArm(s);
   plant->Reset();
@@ -272,7 +273,7 @@ TEST(ArmPlant, TheSinePlateFollowsTheProfile) {
 
 // The workpiece is separable: the steel tape's fragment pastes into models/arm.xml as the
 // spring plate's does, and the merged model loads and steps.
-TEST(ArmPlant, TheTapeFragmentPastesIntoTheArmModel) {
+TEST_F(ArmPlantTest, TheTapeFragmentPastesIntoTheArmModel) {
   const std::string host = test::ReadFile(ModelsDir() + "/arm.xml");
   const TapeParams tape;
   const MjcfFragment f = BuildTapeFragment(tape, {"roller"});
@@ -291,7 +292,7 @@ TEST(ArmPlant, TheTapeFragmentPastesIntoTheArmModel) {
 // Halving the physics timestep (0.5 ms -> 0.25 ms) changes the headline metrics by less than
 // the stated tolerance: overshoot by < 0.5 percentage point (measured <= 0.12), tracking RMSE by
 // < 2 % + 0.001 N (measured <= 0.6 %).
-TEST(ArmPlant, HalvingTheTimestepKeepsTheHeadlineMetrics) {
+TEST_F(ArmPlantTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
   for (const char* surface : {"plane", "sine"}) {
     const std::string file = std::string("scenarios/arm-sim/") + surface + ".json";
     const auto coarse = test::RunAll(test::Load(file));
@@ -308,10 +309,9 @@ TEST(ArmPlant, HalvingTheTimestepKeepsTheHeadlineMetrics) {
       EXPECT_NEAR(ef, ec, 0.02 * ec + 0.001) << name;
     }
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
-TEST(ArmPlant, SameScenarioSameSeedGivesIdenticalSeries) {
+TEST_F(ArmPlantTest, SameScenarioSameSeedGivesIdenticalSeries) {
   const auto s = test::Load("scenarios/arm-sim/sine.json", {"/task/duration_s=2"}, {"*-dahi-exp"});
   const RunResult a = test::RunAll(s).begin()->second, b = test::RunAll(s).begin()->second;
   ASSERT_EQ(a.series.rows(), b.series.rows());
@@ -320,7 +320,6 @@ TEST(ArmPlant, SameScenarioSameSeedGivesIdenticalSeries) {
     ASSERT_EQ(a.series.At(i, f), b.series.At(i, f)) << i;
     ASSERT_EQ(a.series.At(i, z), b.series.At(i, z)) << i;
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
 }  // namespace

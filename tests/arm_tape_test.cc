@@ -14,12 +14,15 @@
 #include "core/errors.h"
 #include "plant/arm_plant.h"
 #include "plant/mujoco_guard.h"
+#include "plant/registry.h"
 #include "plant/tape_probe.h"
-#include "runner/plant_factory.h"
+#include "support/mujoco_test.h"
 #include "support/suite.h"
 
 namespace fb {
 namespace {
+
+class ArmTapeTest : public test::MujocoTest {};
 
 constexpr double kStiffnessTolerance = 0.02;  // SPEC §4 validation
 
@@ -72,7 +75,7 @@ void MeasureStiffness(const std::string& support, double x, const char* what) {
       support, {"/task/path_start_x_m=" + std::to_string(x), "/task/path_speed_m_per_s=0"});
   Arm arm(s);
   const double k_theory = arm.tape->BeamStiffness(x);
-  const double z_surface = arm.plant->InitialZ() - s.task.Num("initial_gap_m");
+  const double z_surface = arm.plant->InitialZ() - s.task.initial_gap_m;
   EXPECT_NEAR(z_surface, arm.tape->RestSurfaceZ(x), 1e-12);
   Press p[2];
   double z_from = arm.plant->InitialZ();
@@ -96,7 +99,7 @@ void MeasureStiffness(const std::string& support, double x, const char* what) {
   ExpectNoMujocoWarnings(arm.plant->data());
 }
 
-TEST(ArmTape, PressingTheClampedTapeAtMidspanMeasures192EIOverL3) {
+TEST_F(ArmTapeTest, PressingTheClampedTapeAtMidspanMeasures192EIOverL3) {
   const TapeParams p;
   const double k = beam::ClampedClamped(p.BendingStiffness_N_m2(), p.length_m, p.length_m / 2);
   EXPECT_NEAR(k, 512.0, 1e-9);
@@ -104,19 +107,19 @@ TEST(ArmTape, PressingTheClampedTapeAtMidspanMeasures192EIOverL3) {
   MeasureStiffness("clamped", 0.0, "clamped-clamped, midspan");
 }
 
-TEST(ArmTape, PressingTheClampedTapeOffCentreMeasures3EIL3OverA3B3) {
+TEST_F(ArmTapeTest, PressingTheClampedTapeOffCentreMeasures3EIL3OverA3B3) {
   // x = 0.1 m: a = 0.35 m from the near clamp, b = 0.15 m (864 N/m); inside the tracking path.
   MeasureStiffness("clamped", 0.1, "clamped-clamped, a = 0.35 m");
 }
 
-TEST(ArmTape, PressingTheElasticTapeMeasuresTheSpringPropedBeam) {
+TEST_F(ArmTapeTest, PressingTheElasticTapeMeasuresTheSpringPropedBeam) {
   // Near end clamped, far end on the suite's 300 N/m spring: 267.7 N/m at midspan.
   MeasureStiffness("elastic", 0.0, "clamped + 300 N/m spring, midspan");
 }
 
 // A run starts from the tape's static shape under gravity: the surface sags by q L⁴ / (384 EI)
 // at midspan (0.75 mm) and stays there while the arm waits in the air.
-TEST(ArmTape, RunsStartFromTheGravityRestPose) {
+TEST_F(ArmTapeTest, RunsStartFromTheGravityRestPose) {
   const Scenario s = TapeScenario("clamped");
   Arm arm(s);
   const TapeParams& p = arm.tape->params();
@@ -139,7 +142,7 @@ TEST(ArmTape, RunsStartFromTheGravityRestPose) {
 // moving_elastic: the stage moves the spring base before every physics step; a quarter period
 // of the suite's 0.1 Hz sine after it starts, the stage is at +5 mm and the far end has risen
 // by h k_s / (k_s + 3EI/L³) (quasi-static: the cantilever and the spring in series).
-TEST(ArmTape, TheStageCarriesTheSpringBase) {
+TEST_F(ArmTapeTest, TheStageCarriesTheSpringBase) {
   const Scenario s = TapeScenario("moving_elastic", {"/workpiece/stage_start_s=0"});
   Arm arm(s);
   const TapeParams& p = arm.tape->params();
@@ -161,7 +164,7 @@ TEST(ArmTape, TheStageCarriesTheSpringBase) {
 
 // The reach band: the rest surface and below it the beam-theory deflection under the force
 // plus, for moving_elastic, the stage amplitude.
-TEST(ArmTape, SurfaceBandBoundsTheDeflection) {
+TEST_F(ArmTapeTest, SurfaceBandBoundsTheDeflection) {
   for (const char* support : {"clamped", "elastic", "moving_elastic"}) {
     Arm arm(TapeScenario(support));
     double lo = 0.0, hi = 0.0;
@@ -175,7 +178,7 @@ TEST(ArmTape, SurfaceBandBoundsTheDeflection) {
   EXPECT_NEAR(arm.tape->BeamStiffness(0.0), 512.0, 1e-9);
 }
 
-TEST(ArmTape, APathOffTheTapeIsALoadErrorNamingItsJsonPath) {
+TEST_F(ArmTapeTest, APathOffTheTapeIsALoadErrorNamingItsJsonPath) {
   struct Case {
     std::string set, pointer, text;
   };
@@ -196,10 +199,9 @@ TEST(ArmTape, APathOffTheTapeIsALoadErrorNamingItsJsonPath) {
       EXPECT_NE(msg.find(c.text), std::string::npos) << msg;
     }
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
-TEST(ArmTape, ContactTimeConstantBelowTwoTimestepsIsALoadError) {
+TEST_F(ArmTapeTest, ContactTimeConstantBelowTwoTimestepsIsALoadError) {
   try {
     TapeScenario("clamped", {"/workpiece/contact_timeconst_s=0.0009"});
     ADD_FAILURE() << "accepted";

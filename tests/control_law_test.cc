@@ -6,6 +6,7 @@
 
 #include "control/ahi.h"
 #include "control/dahi.h"
+#include "control/hi.h"
 #include "control/registry.h"
 #include "support/analytic_plant.h"
 
@@ -15,12 +16,15 @@ namespace {
 constexpr double kT = 0.004;
 
 ParamValues Values(const std::string& type) {
-  return ParamValues::Defaults(FindController(type)->params());
+  return ParamValues::Defaults(FindController(type)->section.table);
 }
 
 std::unique_ptr<Controller> Make(const std::string& type, const ParamValues& v) {
-  return FindController(type)->make(v, kT);
+  const ControllerEntry* e = FindController(type);
+  return e->make(e->section.bind(v), kT);
 }
+
+const SectionContext kCx{kT, kT / 8};
 
 // HI on a surface moving along its normal at v: the steady error is b_d·v (eq. 22).
 TEST(ControlLaw, HiRampErrorIsBdTimesSpeed) {
@@ -88,10 +92,10 @@ TEST(ControlLaw, TooLittleForceMovesTheToolDown) {
 TEST(ControlLaw, DahiSigmaStaysInRangeAndFallsWithError) {
   for (bool exp_mode : {false, true}) {
     DahiParams p;
-    p.exp_mode = exp_mode;
+    p.mode = exp_mode ? DahiMode::kExp : DahiMode::kRecip;
     p.alpha_per_N = exp_mode ? 0.2 : 20.0;
     p.beta_s_per_N = 0.03;
-    p.u = exp_mode ? 2.25 : 20.0;
+    p.U = exp_mode ? 2.25 : 20.0;
     p.sigma_max = 0.05;
     double prev = 1.0;
     for (double df = 0.0; df <= 1000.0; df = df * 1.5 + 0.01) {
@@ -116,9 +120,14 @@ TEST(ControlLaw, DahiSigmaStaysInRangeAndFallsWithError) {
 }
 
 TEST(ControlLaw, DahiSigmaMatchesEq29) {
-  DahiParams p{false, 2.0, 0.5, 3.0, 1.0};
+  DahiParams p;
+  p.mode = DahiMode::kRecip;
+  p.alpha_per_N = 2.0;
+  p.beta_s_per_N = 0.5;
+  p.U = 3.0;
+  p.sigma_max = 1.0;
   EXPECT_DOUBLE_EQ(DahiSigma(p, -1.5, 4.0), 1.0 / (2.0 * 1.5 + 0.5 * 4.0 + 3.0));
-  p.exp_mode = true;
+  p.mode = DahiMode::kExp;
   EXPECT_DOUBLE_EQ(DahiSigma(p, 0.5, -0.2), 1.0 / (std::exp(1.0) + std::exp(0.1) + 3.0));
   p.sigma_max = 0.1;
   EXPECT_DOUBLE_EQ(DahiSigma(p, 0.0, 0.0), 0.1);  // capped
@@ -126,24 +135,24 @@ TEST(ControlLaw, DahiSigmaMatchesEq29) {
 
 TEST(ControlLaw, StabilityBoundOfEq42) {
   EXPECT_NEAR(SigmaStabilityBound(1.0, 200.0, kT), 0.8 / 1.8, 1e-15);
-  ParamValues v = Values("ahi");
-  v.SetNum("sigma", 0.9);
-  const std::string err = CheckAhi(v, kT);
+  AhiParams v;
+  v.sigma = 0.9;
+  const std::string err = CheckAhi(v, kCx);
   EXPECT_NE(err.find("sigma: 0.9 breaks the stability bound 0 < σ < 0.444"), std::string::npos)
       << err;
   EXPECT_NE(err.find("b_d=200"), std::string::npos) << err;
-  v.SetNum("allow_unstable", 1.0);
-  EXPECT_EQ(CheckAhi(v, kT), "");
-  v.SetNum("allow_unstable", 0.0);
-  v.SetNum("sigma", 0.4);
-  EXPECT_EQ(CheckAhi(v, kT), "");
+  v.allow_unstable = true;
+  EXPECT_EQ(CheckAhi(v, kCx), "");
+  v.allow_unstable = false;
+  v.sigma = 0.4;
+  EXPECT_EQ(CheckAhi(v, kCx), "");
 }
 
 TEST(ControlLaw, ExplicitEulerLimitIsRejected) {
-  ParamValues v = Values("hi");
-  v.SetNum("b_d_N_s_per_m", 500.0);  // b_d T / m_d = 2.0
+  HiParams v;
+  v.b_d_N_s_per_m = 500.0;  // b_d T / m_d = 2.0
   EXPECT_NE(CheckImpedance(v, kT).find("explicit-Euler limit"), std::string::npos);
-  v.SetChoice("discretization", "zoh");
+  v.discretization = "zoh";
   EXPECT_EQ(CheckImpedance(v, kT), "");
 }
 

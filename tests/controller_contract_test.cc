@@ -35,8 +35,9 @@ class Contract : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<Controller> Make() const {
     const ControllerEntry* e = FindController(GetParam());
-    const ParamValues v = ParamValues::Defaults(e->params());
-    EXPECT_EQ(e->check(v, kT), "") << "defaults must pass their own check";
+    const std::any v = e->section.bind(ParamValues::Defaults(e->section.table));
+    EXPECT_EQ(e->section.check(v, SectionContext{kT, kT / 8}), "")
+        << "defaults must pass their own check";
     return e->make(v, kT);
   }
   static ControlInput Input(long k) {
@@ -120,7 +121,7 @@ TEST_P(Contract, TelemetryNamesCarryUnitsOrAreDimensionless) {
 
 std::vector<std::string> Names() {
   std::vector<std::string> n;
-  for (const ControllerEntry& e : ControllerRegistry()) n.push_back(e.name);
+  for (const ControllerEntry& e : ControllerRegistry()) n.push_back(e.name());
   return n;
 }
 
@@ -131,7 +132,7 @@ TEST(Registry, PresetsNameRealParametersAndPassChecks) {
   for (const Preset& p : PresetTable()) {
     const ControllerEntry* e = FindController(p.controller);
     ASSERT_NE(e, nullptr) << p.controller;
-    const ParamTable table = e->params();  // FindParam points into it: keep it alive
+    const ParamTable& table = e->section.table;
     ParamValues v = ParamValues::Defaults(table);
     if (!p.mode.empty()) v.SetChoice("mode", p.mode);
     for (const PresetValue& pv : p.values) {
@@ -142,7 +143,8 @@ TEST(Registry, PresetsNameRealParametersAndPassChecks) {
         v.SetNum(pv.name, pv.number);
       }
     }
-    EXPECT_EQ(e->check(v, kT), "") << p.name << " for " << p.controller;
+    EXPECT_EQ(e->section.check(e->section.bind(v), SectionContext{kT, kT / 8}), "")
+        << p.name << " for " << p.controller;
     EXPECT_FALSE(p.rationale.empty());
   }
 }

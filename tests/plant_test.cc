@@ -6,10 +6,13 @@
 #include <cstdio>
 
 #include "plant/mujoco_guard.h"
+#include "support/mujoco_test.h"
 #include "support/suite.h"
 
 namespace fb {
 namespace {
+
+class SliderPlantTest : public test::MujocoTest {};
 
 struct Equilibrium {
   double f_N, plate_z_m, tool_z_m;
@@ -31,7 +34,7 @@ Equilibrium Press(double f_d, double k_e) {
           r.series.At(last, r.series.Index("plate_z_m")), r.series.At(last, r.series.Index("z_m"))};
 }
 
-TEST(SliderPlant, MeasuredStiffnessIsKeWithinOnePercent) {
+TEST_F(SliderPlantTest, MeasuredStiffnessIsKeWithinOnePercent) {
   for (double k_e : {4000.0, 20000.0}) {
     const Equilibrium a = Press(10.0, k_e), b = Press(40.0, k_e);
     EXPECT_NEAR(a.f_N, 10.0, 1e-3);
@@ -46,12 +49,11 @@ TEST(SliderPlant, MeasuredStiffnessIsKeWithinOnePercent) {
     EXPECT_NEAR(k_plate, k_e, 0.01 * k_e);
     EXPECT_NEAR(k_tool, k_e, 0.01 * k_e);
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
 // Halving the physics timestep changes the headline metrics by less than the stated tolerance:
 // overshoot by < 1 percentage point, tracking RMSE by < 3 % (+ 0.001 N).
-TEST(SliderPlant, HalvingTheTimestepKeepsTheHeadlineMetrics) {
+TEST_F(SliderPlantTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
   for (const char* surface : {"plane", "slope", "sine"}) {
     const std::string file = std::string("scenarios/paper-sim/") + surface + ".json";
     const auto coarse = test::RunAll(test::Load(file));
@@ -68,7 +70,6 @@ TEST(SliderPlant, HalvingTheTimestepKeepsTheHeadlineMetrics) {
       EXPECT_NEAR(e1, e2, 0.03 * e1 + 0.001) << name;
     }
   }
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
 }  // namespace

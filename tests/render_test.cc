@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "plant/registry.h"
 #include "record/renderer.h"
-#include "runner/plant_factory.h"
 #include "runner/run.h"
+#include "runner/schema.h"
 #include "scenario/scenario.h"
+#include "support/mujoco_test.h"
 #include "support/test_support.h"
 
 #if FB_HAVE_RENDER
@@ -22,6 +24,9 @@
 
 namespace fb {
 namespace {
+
+class RenderTest : public test::MujocoTest {};
+class RenderErrorsTest : public test::MujocoTest {};
 
 namespace fs = std::filesystem;
 
@@ -95,7 +100,7 @@ RunResult RunTo(const Scenario& s, const std::string& out, bool frames) {
   return RunScenario(s, opt);
 }
 
-TEST(Render, NeverChangesTheSimulation) {
+TEST_F(RenderTest, NeverChangesTheSimulation) {
   // A frame at every tick: the most chances for rendering to disturb anything.
   const Scenario s = ShortPlane(R"({"frames_per_s": 250})");
   const std::string dir = test::TempDir("render-sim");
@@ -120,7 +125,7 @@ TEST(Render, NeverChangesTheSimulation) {
   fs::remove_all(dir);
 }
 
-TEST(Render, FramesShowTheToolAndTheWorkpiece) {
+TEST_F(RenderTest, FramesShowTheToolAndTheWorkpiece) {
   // The plant pressed onto its plate, rendered by the side camera at the default size.
   const Scenario s = ShortPlane();
   std::unique_ptr<Plant> plant = MakePlant(s);
@@ -173,7 +178,7 @@ TEST(Render, FramesShowTheToolAndTheWorkpiece) {
   fs::remove_all(dir);
 }
 
-TEST(Render, TheOverlayWritesText) {
+TEST_F(RenderTest, TheOverlayWritesText) {
   const Scenario s = ShortPlane();
   std::unique_ptr<Plant> plant = MakePlant(s);
   plant->Reset();
@@ -195,7 +200,7 @@ TEST(Render, TheOverlayWritesText) {
   fs::remove_all(dir);
 }
 
-TEST(Render, SmokeRunWritesFramesAndTheSameBytesTwice) {
+TEST_F(RenderTest, SmokeRunWritesFramesAndTheSameBytesTwice) {
   const Scenario s = ShortPlane();
   const std::string dir = test::TempDir("render-smoke");
   const RunResult a = RunTo(s, dir + "/a", true);
@@ -222,7 +227,7 @@ TEST(Render, SmokeRunWritesFramesAndTheSameBytesTwice) {
   fs::remove_all(dir);
 }
 
-TEST(Render, AShorterRunRemovesTheFramesOfALongerOne) {
+TEST_F(RenderTest, AShorterRunRemovesTheFramesOfALongerOne) {
   const std::string dir = test::TempDir("render-stale");
   RunTo(ShortPlane(R"({"frames_per_s": 40})"), dir, true);
   ASSERT_TRUE(fs::exists(dir + "/sim-slider-plane-hi/frames/frame_000011.png"));
@@ -232,7 +237,7 @@ TEST(Render, AShorterRunRemovesTheFramesOfALongerOne) {
   fs::remove_all(dir);
 }
 
-TEST(RenderErrors, UnknownCameraName) {
+TEST_F(RenderErrorsTest, UnknownCameraName) {
   const Scenario s = ShortPlane();
   std::unique_ptr<Plant> plant = MakePlant(s);
   const std::string dir = test::TempDir("render-err");
@@ -249,7 +254,7 @@ TEST(RenderErrors, UnknownCameraName) {
   fs::remove_all(dir);
 }
 
-TEST(RenderErrors, FrameLargerThanTheOffscreenBuffer) {
+TEST_F(RenderErrorsTest, FrameLargerThanTheOffscreenBuffer) {
   const std::string dir = test::TempDir("render-err");
   // slider.xml declares a 1280 x 960 off-screen buffer.
   EXPECT_THROWS_MESSAGE(
@@ -268,14 +273,14 @@ TEST(RenderErrors, FrameLargerThanTheOffscreenBuffer) {
   fs::remove_all(dir);
 }
 
-TEST(RenderErrors, MoreThanOneFramePerTick) {
+TEST_F(RenderErrorsTest, MoreThanOneFramePerTick) {
   const std::string dir = test::TempDir("render-err");
   EXPECT_THROWS_MESSAGE(RunTo(ShortPlane(R"({"frames_per_s": 500})"), dir, true),
                         "/outputs/frames_per_s: 500");
   fs::remove_all(dir);
 }
 
-TEST(RenderErrors, UnwritableFramesFolder) {
+TEST_F(RenderErrorsTest, UnwritableFramesFolder) {
   const std::string dir = test::TempDir("render-err");
   // A file where the frames folder should go: nothing can be created there, even as root.
   fs::create_directories(dir + "/sim-slider-plane-hi");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "runner/schema.h"
 #include "scenario/json_strict.h"
 #include "scenario/scenario.h"
 #include "support/test_support.h"

@@ -15,14 +15,19 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "plant/mujoco_guard.h"
 #include "plant/mujoco_plant.h"
 #include "plant/tape_model.h"
 #include "plant/tape_probe.h"
-#include "scenario/tables.h"
+#include "support/mujoco_test.h"
 
 namespace fb {
 namespace {
+
+class TapeBeamTest : public test::MujocoTest {};
+class TapeModelTest : public test::MujocoTest {};
+class TapeConvergence : public test::MujocoTest {};
 
 constexpr double kStiffnessTolerance = 0.02;  // SPEC §4 validation
 constexpr double kFrequencyTolerance = 0.05;
@@ -73,27 +78,27 @@ TEST(TapeTheory, PaperTapeNumbers) {
               beam::CantileverFrequencyHz(EI, p.MassPerLength_kg_per_m(), L), 1e-12);
 }
 
-TEST(TapeBeam, CantileverTipStiffness) {
+TEST_F(TapeBeamTest, CantileverTipStiffness) {
   const TapeParams p = PaperTape();
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m;
   CheckStatic("cantilever tip 3EI/L^3", ProbeSupport::kCantilever, L, beam::Cantilever(EI, L, L));
 }
 
-TEST(TapeBeam, ClampedClampedMidspanStiffness) {
+TEST_F(TapeBeamTest, ClampedClampedMidspanStiffness) {
   const TapeParams p = PaperTape();
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m;
   CheckStatic("clamped-clamped midspan 192EI/L^3", ProbeSupport::kClampedClamped, L / 2,
               beam::ClampedClamped(EI, L, L / 2));
 }
 
-TEST(TapeBeam, SimplySupportedMidspanStiffness) {
+TEST_F(TapeBeamTest, SimplySupportedMidspanStiffness) {
   const TapeParams p = PaperTape();
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m;
   CheckStatic("simply supported midspan 48EI/L^3", ProbeSupport::kSimplySupported, L / 2,
               beam::SimplySupported(EI, L, L / 2));
 }
 
-TEST(TapeBeam, ClampedClampedOffCentreStiffness) {
+TEST_F(TapeBeamTest, ClampedClampedOffCentreStiffness) {
   const TapeParams p = PaperTape();
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m;
   for (double a : {0.2, 0.1}) {
@@ -103,7 +108,7 @@ TEST(TapeBeam, ClampedClampedOffCentreStiffness) {
   }
 }
 
-TEST(TapeBeam, ClampedPlusEndSpringStiffness) {
+TEST_F(TapeBeamTest, ClampedPlusEndSpringStiffness) {
   const TapeParams p = PaperTape();  // k_s = support_stiffness_N_per_m (300 N/m)
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m, ks = p.support_stiffness_N_per_m;
   CheckStatic("clamped + end spring, midspan", ProbeSupport::kClampedSpring, L / 2,
@@ -116,7 +121,7 @@ TEST(TapeBeam, ClampedPlusEndSpringStiffness) {
               beam::ClampedSpring(EI, L, 0.3, 20.0), soft);
 }
 
-TEST(TapeBeam, CantileverFirstBendingFrequency) {
+TEST_F(TapeBeamTest, CantileverFirstBendingFrequency) {
   TapeParams p = PaperTape();
   p.damping_ratio = 0.002;  // lightly damped free vibration
   const FrequencyProbeResult r = ProbeCantileverFrequency(p, 6.0);
@@ -128,7 +133,7 @@ TEST(TapeBeam, CantileverFirstBendingFrequency) {
              "Hz", kFrequencyTolerance);
 }
 
-TEST(TapeBeam, SelfWeightSag) {
+TEST_F(TapeBeamTest, SelfWeightSag) {
   // Uniform load q = ρ A g. Clamped-clamped midspan: q L⁴ / (384 EI). Clamped + tip spring,
   // at the tip: (q L⁴ / 8EI) / (1 + k_s L³ / 3EI).
   TapeParams p = PaperTape();
@@ -169,7 +174,7 @@ struct Standalone {
   }
 };
 
-TEST(TapeModel, RestPoseHoldsStillUnderGravity) {
+TEST_F(TapeModelTest, RestPoseHoldsStillUnderGravity) {
   for (TapeSupport support : {TapeSupport::kClamped, TapeSupport::kElastic}) {
     TapeParams p = PaperTape();
     p.support = support;
@@ -184,11 +189,10 @@ TEST(TapeModel, RestPoseHoldsStillUnderGravity) {
     for (int k = 0; k < 1000; ++k) s.Step(k * dt);
     mj_kinematics(s.m.get(), s.d.get());
     EXPECT_NEAR(s.tape->TopSurfaceZ(s.d.get(), x), z0, 0.01 * pose.sag_m);
-    EXPECT_TRUE(TakeMujocoWarnings().empty());
   }
 }
 
-TEST(TapeModel, MovingStageCarriesTheSpringBase) {
+TEST_F(TapeModelTest, MovingStageCarriesTheSpringBase) {
   // Gravity off, a slow sine (0.1 Hz) far below every tape mode: quasi-static, the tip follows
   // the stage through the spring in series with the cantilever, w = h k_s / (k_s + 3EI/L³).
   TapeParams p = PaperTape();
@@ -209,10 +213,9 @@ TEST(TapeModel, MovingStageCarriesTheSpringBase) {
   EXPECT_NEAR(s.d->mocap_pos[3 * s.tape->stage_mocap() + 2], s.tape->StageZ(2.5), 1e-6);
   ExpectNear("tip rise, stage at +5 mm", 1e3 * (s.d->site_xpos[3 * tip + 2] - z_rest),
              1e3 * 0.005 * ks / (ks + kc), "mm", 0.01);
-  EXPECT_TRUE(TakeMujocoWarnings().empty());
 }
 
-TEST(TapeModel, RollerContactIsStiffAndShallow) {
+TEST_F(TapeModelTest, RollerContactIsStiffAndShallow) {
   // 3 N (the paper's f_d) through a 20 mm roller at midspan of the clamped tape, at the
   // default 0.5 ms step and at 1 ms.
   const TapeParams p = PaperTape();
@@ -253,7 +256,7 @@ TEST(TapeStage, HeightAtFollowsTheProfile) {
   EXPECT_EQ(s.HeightAt(1.5), 0.0);
 }
 
-TEST(TapeModel, FragmentNamesAndLimits) {
+TEST_F(TapeModelTest, FragmentNamesAndLimits) {
   TapeParams p = PaperTape();
   const MjcfFragment f = BuildTapeFragment(p, {"roller"});
   EXPECT_EQ(static_cast<int>(f.surface_geoms.size()), p.segments);
@@ -276,10 +279,9 @@ TEST(TapeModel, FragmentNamesAndLimits) {
   }
 }
 
-TEST(TapeParamTable, DeclaresEveryFieldWithTheStructDefaults) {
-  const ParamTable table = TapeParamTable();
-  const ParamValues defaults = ParamValues::Defaults(table);
-  const TapeParams from = TapeParamsFrom(defaults), d;
+TEST(TapeParams, DeclarationRoundTripsTheStructDefaults) {
+  const ParamTable table = TableOf<TapeParams>();
+  const TapeParams from = FromValues<TapeParams>(ParamValues::Defaults(table)), d;
   EXPECT_EQ(from.segments, d.segments);
   EXPECT_EQ(from.length_m, d.length_m);
   EXPECT_EQ(from.youngs_modulus_Pa, d.youngs_modulus_Pa);
@@ -288,23 +290,16 @@ TEST(TapeParamTable, DeclaresEveryFieldWithTheStructDefaults) {
   EXPECT_EQ(from.stage.profile, d.stage.profile);
   EXPECT_EQ(from.stage.amplitude_m, d.stage.amplitude_m);
   EXPECT_EQ(from.contact_impedance, d.contact_impedance);
-  for (const ParamSpec& s : table) {
-    EXPECT_FALSE(s.description.empty()) << s.name;
-    if (s.kind != ParamKind::kChoice) {
-      EXPECT_TRUE(s.InRange(s.default_value)) << s.name;
-    }
-  }
-  // The scenario layer declares /workpiece "tape" with the same rows.
-  const auto& tables = WorkpieceTables();
-  ASSERT_EQ(tables.count("tape"), 1u);
-  const ParamTable& declared = tables.at("tape");
-  ASSERT_EQ(declared.size(), table.size());
-  for (size_t i = 0; i < table.size(); ++i) EXPECT_EQ(declared[i].name, table[i].name);
+  EXPECT_EQ(table.size(), 22u);
+  const ParamSpec* support = FindParam(table, "support");
+  ASSERT_NE(support, nullptr);
+  EXPECT_EQ(support->default_choice, "clamped");
+  EXPECT_EQ(support->RangeText(), "one of: clamped, elastic, moving_elastic");
 }
 
 // The convergence study: run through scripts/tape_convergence.sh (or
 // tape_beam_test --gtest_also_run_disabled_tests --gtest_filter=TapeConvergence.*).
-TEST(TapeConvergence, DISABLED_Table) {
+TEST_F(TapeConvergence, DISABLED_Table) {
   const TapeParams base = PaperTape();
   const double EI = base.BendingStiffness_N_m2(), L = base.length_m;
   const double ks = base.support_stiffness_N_per_m;

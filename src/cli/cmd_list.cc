@@ -5,7 +5,6 @@
 
 #include "cli/commands.h"
 #include "cli/reference.h"
-#include "control/registry.h"
 #include "core/errors.h"
 #include "plant/model_files.h"
 #include "scenario/json_strict.h"
@@ -61,12 +60,13 @@ void AddListCommand(CLI::App& app, int* exit_code) {
     }
     ListScenarios(*dir);
     std::printf("\ncontrollers (/control/controller/type):\n");
-    for (const ControllerEntry& e : ControllerRegistry()) {
-      std::printf("  %s: %s\n", e.name.c_str(), e.summary.c_str());
-      PrintTable(e.params());
+    const ScenarioSchema& schema = DefaultSchema();
+    for (const SectionType& t : schema.controllers) {
+      std::printf("  %s: %s\n", t.name.c_str(), t.summary.c_str());
+      PrintTable(t.table);
     }
     std::printf("\npresets (/control/controller/preset):\n");
-    for (const Preset& p : PresetTable()) {
+    for (const Preset& p : schema.presets) {
       std::printf("  %s for %s%s:", p.name.c_str(), p.controller.c_str(),
                   p.mode.empty() ? "" : (" mode " + p.mode).c_str());
       for (const PresetValue& v : p.values) {

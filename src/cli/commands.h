@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runner/run.h"
+#include "runner/schema.h"
 #include "scenario/scenario.h"
 
 namespace fb {

@@ -2,9 +2,7 @@
 
 #include <string>
 
-#include "control/registry.h"
-#include "scenario/tables.h"
-#include "sensing/sensor_model.h"
+#include "runner/schema.h"
 
 namespace fb {
 namespace {
@@ -38,27 +36,28 @@ void PrintScenarioReference(std::FILE* out) {
                "sections below, and `variants` (a list of objects with a `name` and any "
                "sections to merge into the base; an object that names a `type` replaces the "
                "base object whole). Every key not listed here is an error.\n\n");
-  for (const auto& [section, tables] :
-       {std::make_pair("plant", &PlantTables()), std::make_pair("workpiece", &WorkpieceTables())})
-    for (const auto& [type, table] : *tables) {
-      std::fprintf(out, "## `/%s` with `\"type\": \"%s\"`\n\n", section, type.c_str());
-      Table(out, table);
+  const ScenarioSchema& schema = DefaultSchema();
+  for (const auto& [section, types] :
+       {std::make_pair("plant", &schema.plants), std::make_pair("workpiece", &schema.workpieces)})
+    for (const SectionType& t : *types) {
+      std::fprintf(out, "## `/%s` with `\"type\": \"%s\"`\n\n", section, t.name.c_str());
+      Table(out, t.table);
     }
   std::fprintf(out, "## `/physics`\n\n");
-  Table(out, PhysicsTable());
+  Table(out, schema.physics.table);
   std::fprintf(out, "## `/control`\n\n");
-  Table(out, ControlTable());
+  Table(out, schema.control.table);
   std::fprintf(out,
                "## `/control/controller`\n\n`type` names a controller; `preset` (optional) "
                "fills its parameters from a named set, and keys given beside it override the "
                "preset.\n\n");
-  for (const ControllerEntry& e : ControllerRegistry()) {
-    std::fprintf(out, "### `\"type\": \"%s\"` — %s\n\n", e.name.c_str(), e.summary.c_str());
-    Table(out, e.params());
+  for (const SectionType& t : schema.controllers) {
+    std::fprintf(out, "### `\"type\": \"%s\"` — %s\n\n", t.name.c_str(), t.summary.c_str());
+    Table(out, t.table);
   }
   std::fprintf(out,
                "### Presets\n\n| preset | controller | values | reasoning |\n|---|---|---|---|\n");
-  for (const Preset& p : PresetTable()) {
+  for (const Preset& p : schema.presets) {
     std::string values;
     for (const PresetValue& v : p.values) {
       char buf[64];
@@ -72,13 +71,13 @@ void PrintScenarioReference(std::FILE* out) {
                  p.mode.empty() ? "" : (" " + p.mode).c_str(), values.c_str(), p.rationale.c_str());
   }
   std::fprintf(out, "\n## `/task`\n\n");
-  Table(out, TaskTable());
+  Table(out, schema.task.table);
   std::fprintf(out, "## `/sensor`\n\n");
-  Table(out, SensorParamTable());
+  Table(out, schema.sensor.table);
   std::fprintf(out, "## `/metrics`\n\n");
-  Table(out, MetricsTable());
+  Table(out, schema.metrics.table);
   std::fprintf(out, "## `/outputs`\n\n");
-  Table(out, OutputsTable());
+  Table(out, schema.outputs.table);
 }
 
 }  // namespace fb

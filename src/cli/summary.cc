@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "control/ahi.h"
+
 namespace fb {
 namespace {
 
@@ -18,7 +20,7 @@ std::string Label(const Scenario& s) {
   const std::string& t = s.controller.type;
   if (t == "ahi") {
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "ahi(%g)", s.controller.values.Num("sigma"));
+    std::snprintf(buf, sizeof(buf), "ahi(%g)", s.controller.As<AhiParams>().sigma);
     return buf;
   }
   if (!s.controller.mode.empty()) return t + "(" + s.controller.mode + ")";

@@ -8,9 +8,20 @@
 
 namespace fb {
 
+struct AhiParams : ImpedanceParams {
+  double sigma = 0.01;
+
+  template <class V>
+  void Visit(V& v) {
+    ImpedanceParams::Visit(v);
+    v(sigma, Number("sigma", 0.0, 1.0, "constant update rate σ (eq. 13)"));
+  }
+};
+
 class AhiController final : public ImpedanceController {
  public:
-  AhiController(const ImpedanceParams& p, double sigma) : ImpedanceController(p), sigma_(sigma) {}
+  AhiController(const AhiParams& p, double period_s)
+      : ImpedanceController(p, period_s), sigma_(p.sigma) {}
 
  protected:
   double Sigma(double, double) const noexcept override { return sigma_; }
@@ -19,11 +30,6 @@ class AhiController final : public ImpedanceController {
   double sigma_;
 };
 
-ParamTable AhiParamTable();
-std::unique_ptr<Controller> MakeAhi(const ParamValues& v, double period_s);
-std::string CheckAhi(const ParamValues& v, double period_s);
-
-// "<key>: <value> breaks the stability bound 0 < σ < <bound> (b_d=.., T=..)" or "".
-std::string CheckSigmaBound(const std::string& key, const ParamValues& v, double period_s);
+std::string CheckAhi(const AhiParams& p, const SectionContext& cx);
 
 }  // namespace fb

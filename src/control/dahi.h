@@ -11,12 +11,25 @@
 
 namespace fb {
 
-struct DahiParams {
-  bool exp_mode = false;
-  double alpha_per_N = 0.0;   // α [1/N]
-  double beta_s_per_N = 0.0;  // β [s/N]
-  double u = 0.0;             // U (dimensionless)
+enum class DahiMode { kRecip, kExp };
+
+struct DahiParams : ImpedanceParams {
+  DahiMode mode = DahiMode::kExp;
+  double alpha_per_N = 0.2;    // α [1/N]
+  double beta_s_per_N = 0.01;  // β [s/N]
+  double U = 2.25;             // U (dimensionless)
   double sigma_max = 0.05;
+
+  template <class V>
+  void Visit(V& v) {
+    ImpedanceParams::Visit(v);
+    v(mode, ChoiceOf<DahiMode>("mode", {{"recip", DahiMode::kRecip}, {"exp", DahiMode::kExp}},
+                               "σ law of eq. 29"));
+    v(alpha_per_N, NonNegative("alpha_per_N", "α, weight of |Δf| [1/N]"));
+    v(beta_s_per_N, NonNegative("beta_s_per_N", "β, weight of |Δf'| [s/N]"));
+    v(U, NonNegative("U", "U, the constant in the denominator of eq. 29"));
+    v(sigma_max, Number("sigma_max", 0.0, 1.0, "upper cap on σ"));
+  }
 };
 
 // σ for given errors; finite and in [0, σ_max] for every input, including inf/NaN.
@@ -24,7 +37,7 @@ double DahiSigma(const DahiParams& p, double df, double df_dot) noexcept;
 
 class DahiController final : public ImpedanceController {
  public:
-  DahiController(const ImpedanceParams& p, const DahiParams& d) : ImpedanceController(p), d_(d) {}
+  DahiController(const DahiParams& p, double period_s) : ImpedanceController(p, period_s), d_(p) {}
 
  protected:
   double Sigma(double df, double df_dot) const noexcept override {
@@ -35,8 +48,6 @@ class DahiController final : public ImpedanceController {
   DahiParams d_;
 };
 
-ParamTable DahiParamTable();
-std::unique_ptr<Controller> MakeDahi(const ParamValues& v, double period_s);
-std::string CheckDahi(const ParamValues& v, double period_s);
+std::string CheckDahi(const DahiParams& p, const SectionContext& cx);
 
 }  // namespace fb

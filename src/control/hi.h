@@ -1,21 +1,24 @@
 // Hybrid impedance control (HI, paper eq. 10-11): the impedance law with σ = 0.
 #pragma once
 
-#include <memory>
+#include <string>
 
 #include "control/impedance.h"
 
 namespace fb {
 
+struct HiParams : ImpedanceParams {};
+
 class HiController final : public ImpedanceController {
  public:
-  explicit HiController(const ImpedanceParams& p) : ImpedanceController(p) {}
+  HiController(const HiParams& p, double period_s) : ImpedanceController(p, period_s) {}
 
  protected:
   double Sigma(double, double) const noexcept override { return 0.0; }
 };
 
-ParamTable HiParamTable();
-std::unique_ptr<Controller> MakeHi(const ParamValues& v, double period_s);
+inline std::string CheckHi(const HiParams& p, const SectionContext& cx) {
+  return CheckImpedance(p, cx.period_s);
+}
 
 }  // namespace fb

@@ -6,57 +6,55 @@
 
 namespace fb {
 
-ParamTable ImpedanceParamRows() {
-  return {
-      PositiveParam("m_d_kg", 1.0, "desired impedance mass m_d [N s^2/m]"),
-      PositiveParam("b_d_N_s_per_m", 200.0, "desired impedance damping b_d [N s/m]"),
-      NonNegativeParam("k_d_N_per_m", 0.0, "desired impedance stiffness k_d [N/m] (eq. 9-10)"),
-      ChoiceParam("discretization", {"explicit", "zoh"}, "explicit",
-                  "explicit: the paper's double integral (Fig. 7); zoh: exact zero-order hold"),
-      BoolParam("allow_unstable", false,
-                "accept parameters beyond the stability bounds (eq. 42, explicit-Euler limit)"),
-  };
-}
-
-ImpedanceParams ImpedanceParamsFrom(const ParamValues& v, double period_s) {
-  ImpedanceParams p;
-  p.m_d = v.Num("m_d_kg");
-  p.b_d = v.Num("b_d_N_s_per_m");
-  p.k_d = v.Num("k_d_N_per_m");
-  p.period_s = period_s;
-  p.zoh = v.Choice("discretization") == "zoh";
-  return p;
-}
-
 double SigmaStabilityBound(double m_d, double b_d, double period_s) {
   return b_d * period_s / (m_d + b_d * period_s);
 }
 
-std::string CheckImpedance(const ParamValues& v, double period_s) {
-  if (v.Bool("allow_unstable") || v.Choice("discretization") == "zoh") return "";
-  const double ratio = v.Num("b_d_N_s_per_m") * period_s / v.Num("m_d_kg");
+std::string CheckImpedance(const ImpedanceParams& p, double period_s) {
+  if (p.allow_unstable || p.zoh()) return "";
+  const double ratio = p.b_d_N_s_per_m * period_s / p.m_d_kg;
   if (ratio >= 2.0) {
     std::ostringstream os;
     os << "b_d_N_s_per_m: b_d*T/m_d = " << ratio
-       << " breaks the explicit-Euler limit b_d*T/m_d < 2 (m_d=" << v.Num("m_d_kg")
-       << ", T=" << period_s
+       << " breaks the explicit-Euler limit b_d*T/m_d < 2 (m_d=" << p.m_d_kg << ", T=" << period_s
        << "); lower b_d, raise m_d, use discretization \"zoh\" or set allow_unstable";
     return os.str();
   }
   return "";
 }
 
-ImpedanceController::ImpedanceController(const ImpedanceParams& p)
-    : p_(p), names_{"sigma", "rho_m_per_s", "e_m", "e_dot_m_per_s", "df_dot_N_per_s"} {
+std::string CheckSigmaBound(const std::string& key, double sigma, const ImpedanceParams& p,
+                            double period_s) {
+  if (p.allow_unstable) return "";
+  const double bound = SigmaStabilityBound(p.m_d_kg, p.b_d_N_s_per_m, period_s);
+  if (sigma < bound) return "";
+  std::ostringstream os;
+  os.precision(3);
+  os << key << ": " << sigma << " breaks the stability bound 0 < σ < " << bound
+     << " (b_d=" << p.b_d_N_s_per_m << ", m_d=" << p.m_d_kg << ", T=" << period_s
+     << "); set allow_unstable to run it anyway";
+  return os.str();
+}
+
+std::map<std::string, double> ImpedanceDerived(const ImpedanceParams& p, double period_s) {
+  return {{"sigma_bound", SigmaStabilityBound(p.m_d_kg, p.b_d_N_s_per_m, period_s)},
+          {"b_d_T_over_m_d", p.b_d_N_s_per_m * period_s / p.m_d_kg}};
+}
+
+ImpedanceController::ImpedanceController(const ImpedanceParams& p, double period_s)
+    : p_(p),
+      period_s_(period_s),
+      zoh_(p.zoh()),
+      names_{"sigma", "rho_m_per_s", "e_m", "e_dot_m_per_s", "df_dot_N_per_s"} {
   telemetry_.assign(names_.size(), 0.0);
   // Exact discretization of m ë + b ė + k e = u with u held over one period: the matrix
   // exponential of the augmented system [[A, B], [0, 0]] * T.
   Eigen::Matrix3d aug = Eigen::Matrix3d::Zero();
   aug(0, 1) = 1.0;
-  aug(1, 0) = -p_.k_d / p_.m_d;
-  aug(1, 1) = -p_.b_d / p_.m_d;
-  aug(1, 2) = 1.0 / p_.m_d;
-  const Eigen::Matrix3d phi = (aug * p_.period_s).exp();
+  aug(1, 0) = -p_.k_d_N_per_m / p_.m_d_kg;
+  aug(1, 1) = -p_.b_d_N_s_per_m / p_.m_d_kg;
+  aug(1, 2) = 1.0 / p_.m_d_kg;
+  const Eigen::Matrix3d phi = (aug * period_s_).exp();
   ad_ = phi.topLeftCorner<2, 2>();
   bd_ = phi.topRightCorner<2, 1>();
   Reset();
@@ -78,20 +76,21 @@ ControlOutput ImpedanceController::Update(const ControlInput& in) noexcept {
     held.status = ControlStatus::kInputNotFinite;
     return held;
   }
-  const double T = p_.period_s;
+  const double T = period_s_;
+  const double m_d = p_.m_d_kg, b_d = p_.b_d_N_s_per_m, k_d = p_.k_d_N_per_m;
   const double df = in.f_e_N - in.f_d_N;
   ImpedanceState next = s_;
   next.df_dot = s_.first ? 0.0 : (df - s_.df_prev) / T;
   next.sigma = Sigma(df, next.df_dot);
   // ρ_k = ρ_{k-1} + σ_k (f_d,k-1 − f_e,k-1) / b_d   (ρ_0 = 0, eq. 13)
-  if (!s_.first) next.rho = s_.rho + next.sigma * (s_.fd_prev - s_.fe_prev) / p_.b_d;
-  if (p_.zoh) {
-    const double u = df - p_.b_d * next.rho;
+  if (!s_.first) next.rho = s_.rho + next.sigma * (s_.fd_prev - s_.fe_prev) / b_d;
+  if (zoh_) {
+    const double u = df - b_d * next.rho;
     const Eigen::Vector2d x = ad_ * Eigen::Vector2d(s_.e, s_.e_dot) + bd_ * u;
     next.e = x(0);
     next.e_dot = x(1);
   } else {
-    const double e_ddot = (df - p_.b_d * (s_.e_dot + next.rho) - p_.k_d * s_.e) / p_.m_d;
+    const double e_ddot = (df - b_d * (s_.e_dot + next.rho) - k_d * s_.e) / m_d;
     next.e_dot = s_.e_dot + e_ddot * T;
     next.e = s_.e + next.e_dot * T;
   }

@@ -3,25 +3,39 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "control/controller.h"
-#include "core/params.h"
+#include "core/section.h"
 
 namespace fb {
 
+// Parameters common to every impedance-family controller (paper eq. 9-13).
 struct ImpedanceParams {
-  double m_d = 1.0;    // desired mass [N s^2/m]
-  double b_d = 200.0;  // desired damping [N s/m]
-  double k_d = 0.0;    // desired stiffness [N/m]
-  double period_s = 0.004;
-  bool zoh = false;  // exact zero-order-hold integration instead of the paper's explicit form
-};
+  double m_d_kg = 1.0;           // desired mass m_d [N s^2/m]
+  double b_d_N_s_per_m = 200.0;  // desired damping b_d
+  double k_d_N_per_m = 0.0;      // desired stiffness k_d
+  std::string discretization = "explicit";
+  bool allow_unstable = false;
 
-// Rows common to every impedance-family controller.
-ParamTable ImpedanceParamRows();
-ImpedanceParams ImpedanceParamsFrom(const ParamValues& v, double period_s);
+  // Exact zero-order-hold integration instead of the paper's explicit form.
+  bool zoh() const { return discretization == "zoh"; }
+
+  template <class V>
+  void Visit(V& v) {
+    v(m_d_kg, Positive("m_d_kg", "desired impedance mass m_d [N s^2/m]"));
+    v(b_d_N_s_per_m, Positive("b_d_N_s_per_m", "desired impedance damping b_d [N s/m]"));
+    v(k_d_N_per_m, NonNegative("k_d_N_per_m", "desired impedance stiffness k_d [N/m] (eq. 9-10)"));
+    v(discretization,
+      Choice("discretization", {"explicit", "zoh"},
+             "explicit: the paper's double integral (Fig. 7); zoh: exact zero-order hold"));
+    v(allow_unstable,
+      Flag("allow_unstable",
+           "accept parameters beyond the stability bounds (eq. 42, explicit-Euler limit)"));
+  }
+};
 
 // The eq. 42 bound on sigma: 0 < sigma < b_d T / (m_d + b_d T).
 double SigmaStabilityBound(double m_d, double b_d, double period_s);
@@ -29,7 +43,13 @@ double SigmaStabilityBound(double m_d, double b_d, double period_s);
 // Checks shared by the family, naming the offending key: b_d T / m_d < 2 for the explicit
 // form (the explicit-Euler limit), unless allow_unstable. Returns "" when fine, else
 // "<key>: <message>".
-std::string CheckImpedance(const ParamValues& v, double period_s);
+std::string CheckImpedance(const ImpedanceParams& p, double period_s);
+// "<key>: <value> breaks the stability bound 0 < σ < <bound> (b_d=.., T=..)" or "".
+std::string CheckSigmaBound(const std::string& key, double sigma, const ImpedanceParams& p,
+                            double period_s);
+
+// Values metrics.json reports beside the parameters: the eq. 42 bound and b_d T / m_d.
+std::map<std::string, double> ImpedanceDerived(const ImpedanceParams& p, double period_s);
 
 // Mutable state of the law; Reset() reassigns it whole.
 struct ImpedanceState {
@@ -48,7 +68,7 @@ struct ImpedanceState {
 // Base class doing the bookkeeping; subclasses implement Sigma().
 class ImpedanceController : public Controller {
  public:
-  explicit ImpedanceController(const ImpedanceParams& p);
+  ImpedanceController(const ImpedanceParams& p, double period_s);
 
   void Reset() override;
   ControlOutput Update(const ControlInput& in) noexcept override;
@@ -61,6 +81,8 @@ class ImpedanceController : public Controller {
 
  private:
   ImpedanceParams p_;
+  double period_s_;
+  bool zoh_;
   Eigen::Matrix2d ad_;  // ZOH transition of (e, ė)
   Eigen::Vector2d bd_;  // ZOH input column
   ImpedanceState s_;

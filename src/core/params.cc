@@ -4,10 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/config.h"
 #include "core/text.h"
 
 namespace fb {
-namespace {}  // namespace
 
 std::string ParamSpec::RangeText() const {
   if (kind == ParamKind::kChoice) {
@@ -30,60 +30,6 @@ bool ParamSpec::InRange(double v) const {
   if (max_exclusive ? !(v < max) : !(v <= max)) return false;
   if (kind == ParamKind::kInteger && v != std::floor(v)) return false;
   return true;
-}
-
-ParamSpec NumberParam(std::string name, double def, double min, double max, std::string desc) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.default_value = def;
-  p.min = min;
-  p.max = max;
-  p.description = std::move(desc);
-  return p;
-}
-
-ParamSpec PositiveParam(std::string name, double def, std::string desc) {
-  ParamSpec p = NumberParam(std::move(name), def, 0.0, std::numeric_limits<double>::infinity(),
-                            std::move(desc));
-  p.min_exclusive = true;
-  return p;
-}
-
-ParamSpec NonNegativeParam(std::string name, double def, std::string desc) {
-  return NumberParam(std::move(name), def, 0.0, std::numeric_limits<double>::infinity(),
-                     std::move(desc));
-}
-
-ParamSpec IntegerParam(std::string name, double def, double min, double max, std::string desc) {
-  ParamSpec p = NumberParam(std::move(name), def, min, max, std::move(desc));
-  p.kind = ParamKind::kInteger;
-  return p;
-}
-
-ParamSpec BoolParam(std::string name, bool def, std::string desc) {
-  ParamSpec p = NumberParam(std::move(name), def ? 1.0 : 0.0, 0.0, 1.0, std::move(desc));
-  p.kind = ParamKind::kBool;
-  return p;
-}
-
-ParamSpec ChoiceParam(std::string name, std::vector<std::string> choices, std::string def,
-                      std::string desc) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.kind = ParamKind::kChoice;
-  p.choices = std::move(choices);
-  p.default_choice = std::move(def);
-  p.description = std::move(desc);
-  return p;
-}
-
-ParamSpec StringParam(std::string name, std::string def, std::string desc) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.kind = ParamKind::kString;
-  p.default_choice = std::move(def);
-  p.description = std::move(desc);
-  return p;
 }
 
 const ParamSpec* FindParam(const ParamTable& table, const std::string& name) {
@@ -113,6 +59,55 @@ ParamValues ParamValues::Defaults(const ParamTable& table) {
       v.SetNum(p.name, p.default_value);
   }
   return v;
+}
+
+ParamSpec Number(std::string name, double min, double max, std::string desc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.min = min;
+  p.max = max;
+  p.description = std::move(desc);
+  return p;
+}
+
+ParamSpec Positive(std::string name, std::string desc) {
+  ParamSpec p =
+      Number(std::move(name), 0.0, std::numeric_limits<double>::infinity(), std::move(desc));
+  p.min_exclusive = true;
+  return p;
+}
+
+ParamSpec NonNegative(std::string name, std::string desc) {
+  return Number(std::move(name), 0.0, std::numeric_limits<double>::infinity(), std::move(desc));
+}
+
+ParamSpec Integer(std::string name, double min, double max, std::string desc) {
+  ParamSpec p = Number(std::move(name), min, max, std::move(desc));
+  p.kind = ParamKind::kInteger;
+  return p;
+}
+
+ParamSpec Flag(std::string name, std::string desc) {
+  ParamSpec p = Number(std::move(name), 0.0, 1.0, std::move(desc));
+  p.kind = ParamKind::kBool;
+  return p;
+}
+
+ParamSpec Choice(std::string name, std::vector<std::string> choices, std::string desc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::kChoice;
+  p.choices = std::move(choices);
+  p.description = std::move(desc);
+  return p;
+}
+
+ParamSpec Text(std::string name, std::string desc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = ParamKind::kString;
+  p.description = std::move(desc);
+  return p;
 }
 
 }  // namespace fb

@@ -1,6 +1,6 @@
-// Parameter declarations: one row per parameter (name with unit, default, bounds, description).
-// Loading, validation, `forcebench list` and the resolved scenario echo all read these rows,
-// so a parameter is declared exactly once.
+// Parameter specs: name with unit, default, bounds, description. Config structs declare them
+// once, in Visit() (core/config.h); loading, validation, `forcebench list` and the resolved
+// scenario echo read the tables collected from there.
 #pragma once
 
 #include <limits>
@@ -29,24 +29,22 @@ struct ParamSpec {
   bool InRange(double v) const;
 };
 
-// Builders that keep declaration tables short and readable.
-ParamSpec NumberParam(std::string name, double def, double min, double max, std::string desc);
-ParamSpec PositiveParam(std::string name, double def, std::string desc);     // (0, inf)
-ParamSpec NonNegativeParam(std::string name, double def, std::string desc);  // [0, inf)
-ParamSpec IntegerParam(std::string name, double def, double min, double max, std::string desc);
-ParamSpec BoolParam(std::string name, bool def, std::string desc);
-ParamSpec ChoiceParam(std::string name, std::vector<std::string> choices, std::string def,
-                      std::string desc);
-// Free text (a non-empty name checked later against something only known at run time, e.g.
-// a camera of the model).
-ParamSpec StringParam(std::string name, std::string def, std::string desc);
+// Spec builders for config structs (core/config.h): the default comes from the field.
+ParamSpec Number(std::string name, double min, double max, std::string desc);
+ParamSpec Positive(std::string name, std::string desc);     // (0, inf)
+ParamSpec NonNegative(std::string name, std::string desc);  // [0, inf)
+ParamSpec Integer(std::string name, double min, double max, std::string desc);
+ParamSpec Flag(std::string name, std::string desc);
+ParamSpec Choice(std::string name, std::vector<std::string> choices, std::string desc);
+ParamSpec Text(std::string name, std::string desc);  // a free, non-empty name
 
 using ParamTable = std::vector<ParamSpec>;
 
 const ParamSpec* FindParam(const ParamTable& table, const std::string& name);
 
-// Validated values of one table. Reading a name the table does not declare is a programming
-// error (std::logic_error), caught by the first test that touches it.
+// Validated values of one table, as the loader reads them before binding them to their struct
+// (FromValues in core/config.h). Reading a name the table does not declare is a programming
+// error (std::logic_error).
 class ParamValues {
  public:
   double Num(const std::string& name) const;
@@ -57,9 +55,6 @@ class ParamValues {
 
   void SetNum(const std::string& name, double v) { numbers_[name] = v; }
   void SetChoice(const std::string& name, std::string v) { choices_[name] = std::move(v); }
-  bool Has(const std::string& name) const {
-    return numbers_.count(name) != 0 || choices_.count(name) != 0;
-  }
 
   // Every value filled from the table's defaults.
   static ParamValues Defaults(const ParamTable& table);

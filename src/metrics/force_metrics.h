@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/config.h"
+
 namespace fb {
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
@@ -16,9 +18,26 @@ struct Window {
   bool Contains(double t) const { return t >= t0_s && t < t1_s; }
 };
 
-struct MetricsConfig {
+// The scenario's /metrics section.
+struct MetricsParams {
   double contact_threshold_N = 0.5;
   double settling_band_pct = 5.0;
+  double settling_allowance_s = 0.5;
+
+  template <class V>
+  void Visit(V& v) {
+    v(contact_threshold_N,
+      Positive("contact_threshold_N", "force above which the tool is in contact"));
+    v(settling_band_pct,
+      Number("settling_band_pct", 0.01, 100.0, "settling band around f_d, % of f_d"));
+    v(settling_allowance_s, NonNegative("settling_allowance_s",
+                                        "tracking window starts this long after tracking_start_s"));
+  }
+};
+
+struct MetricsConfig {
+  double contact_threshold_N = MetricsParams{}.contact_threshold_N;
+  double settling_band_pct = MetricsParams{}.settling_band_pct;
   Window contact;   // approach and contact stage
   Window tracking;  // tracking stage after the settling allowance
   double period_s = 0.004;

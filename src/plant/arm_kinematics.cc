@@ -26,22 +26,6 @@ std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 
-const char* IkStatusName(IkStatus s) {
-  switch (s) {
-    case IkStatus::kOk:
-      return "reachable";
-    case IkStatus::kNotFinite:
-      return "not a finite number";
-    case IkStatus::kTooFar:
-      return "beyond the arm's reach";
-    case IkStatus::kTooClose:
-      return "too close to the shoulder";
-    case IkStatus::kTooTilted:
-      return "reachable only with the tool tilted too far";
-  }
-  return "?";
-}
-
 ArmKinematics::ArmKinematics(const ArmGeometry& g, const ArmLimits& limits) : g_(g), lim_(limits) {
   l2_ = std::hypot(g.roller.x, g.roller.z);
   phi_ = std::atan2(g.roller.z, g.roller.x);

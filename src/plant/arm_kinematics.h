@@ -69,11 +69,7 @@ class ArmKinematics {
   // shoulder; with the elbow 0.2 rad from straight the roller axis reaches at most 0.804 m".
   std::string Explain(IkStatus s, double x_m, double z_m) const;
 
-  // Shoulder-to-roller-axis distances the elbow margin allows [m].
-  double MinReach_m() const { return reach_min_; }
-  double MaxReach_m() const { return reach_max_; }
   const ArmGeometry& geometry() const { return g_; }
-  const ArmLimits& limits() const { return lim_; }
 
  private:
   ArmGeometry g_;
@@ -119,7 +115,5 @@ class ArmDynamics {
   ArmGeometry g_;
   std::vector<ArmBody> bodies_;
 };
-
-const char* IkStatusName(IkStatus s);
 
 }  // namespace fb

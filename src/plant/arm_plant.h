@@ -42,6 +42,67 @@
 
 namespace fb {
 
+// The /plant section of type arm.
+struct ArmParams {
+  std::string model = "arm.xml";
+  double link1_mass_kg = 3.0;
+  double link2_mass_kg = 2.0;
+  double tool_mass_kg = 1.0;
+  double link1_estimated_mass_kg = 2.4;
+  double link2_estimated_mass_kg = 1.6;
+  double tool_estimated_mass_kg = 0.8;
+  double viscous_friction_N_s_per_m = 1.0;
+  double coulomb_friction_N = 3.0;
+  double servo_frequency_Hz = 40.0;
+  double servo_damping_ratio = 1.0;
+  std::string servo_gains = "per_joint";
+  double elbow_margin_rad = 0.2;
+  double max_tool_tilt_rad = 0.35;
+  double reach_margin_m = 0.05;
+
+  template <class V>
+  void Visit(V& v) {
+    v(model, Choice("model", {"arm.xml"},
+                    "MJCF file in models/ (the arm; the workpiece is pasted in at load)"));
+    v(link1_mass_kg, Number("link1_mass_kg", 0.01, 100.0, "mass of link 1 with its motor"));
+    v(link2_mass_kg, Number("link2_mass_kg", 0.01, 100.0, "mass of link 2 with its motor"));
+    v(tool_mass_kg, Number("tool_mass_kg", 0.01, 100.0,
+                           "mass of the tool: flange, sensor and roller (as the slider's tool)"));
+    v(link1_estimated_mass_kg,
+      Number("link1_estimated_mass_kg", 0.01, 100.0,
+             "link 1 mass the servo's gains and gravity compensation believe"));
+    v(link2_estimated_mass_kg,
+      Number("link2_estimated_mass_kg", 0.01, 100.0,
+             "link 2 mass the servo believes (model mismatch, paper §IV-A)"));
+    v(tool_estimated_mass_kg, Number("tool_estimated_mass_kg", 0.01, 100.0,
+                                     "tool mass the servo believes (the slider's m'' = 0.8 m)"));
+    v(viscous_friction_N_s_per_m,
+      NonNegative("viscous_friction_N_s_per_m",
+                  "c_v of eq. 48 at the tool; joint i gets c_v r_i^2, r_i its "
+                  "distance to the contact point at the start of the path"));
+    v(coulomb_friction_N,
+      NonNegative("coulomb_friction_N", "F_c of eq. 48 at the tool; joint i gets F_c r_i [N m]"));
+    v(servo_frequency_Hz,
+      Number("servo_frequency_Hz", 0.1, 1000.0,
+             "natural frequency of each joint's PD servo on its estimated inertia"));
+    v(servo_damping_ratio,
+      Number("servo_damping_ratio", 0.01, 10.0, "damping ratio of the servos"));
+    v(servo_gains, Choice("servo_gains", {"per_joint", "inertia_matrix"},
+                          "per_joint: K_ii = M''_ii ω² (decentralised drives); inertia_matrix: "
+                          "K = ω² M'' (the slider's servo in every direction)"));
+    v(elbow_margin_rad,
+      Number("elbow_margin_rad", 0.0, 1.5,
+             "least angle between the elbow and its stretched or folded singularity"));
+    v(max_tool_tilt_rad,
+      Number("max_tool_tilt_rad", 0.0, 1.5,
+             "largest tilt of the tool from the vertical (it follows the links)"));
+    v(reach_margin_m,
+      NonNegative("reach_margin_m",
+                  "band above and below the expected command heights that must be "
+                  "reachable along the whole path (checked when the plant is built)"));
+  }
+};
+
 // The joint-space PD gains; index 0 shoulder, 1 elbow (diagonal for per-joint servos).
 struct ArmServo {
   double kp[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // [N·m/rad]

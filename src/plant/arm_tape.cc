@@ -20,11 +20,10 @@ std::string Num(double v) { return NumberText(v, 4); }
 }  // namespace
 
 TapeWorkpiece::TapeWorkpiece(const Scenario& s)
-    : params_(TapeParamsFrom(s.workpiece.values)), source_(s.source) {
-  const ParamValues& t = s.task;
-  const double x0 = t.Num("path_start_x_m");
-  const double travel =
-      t.Num("path_speed_m_per_s") * std::max(0.0, t.Num("duration_s") - t.Num("tracking_start_s"));
+    : params_(s.workpiece.As<TapeParams>()), source_(s.source) {
+  const TaskParams& t = s.task;
+  const double x0 = t.path_start_x_m;
+  const double travel = t.PathTravel_m();
   path_lo_m_ = std::min(x0, x0 + travel);
   path_hi_m_ = std::max(x0, x0 + travel);
   fragment_ = BuildTapeFragment(params_, {"roller"});

@@ -46,28 +46,25 @@ std::string MergeFragment(std::string host, const MjcfFragment& f) {
   return host;
 }
 
-SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.values) {
-  const ParamValues& t = s.task;
-  stiffness_ = SpringStiffnessFrom(w_);
-  profile_ = SurfaceProfileFrom(w_, t.Num("path_start_x_m"));
-  const double x0 = t.Num("path_start_x_m");
-  const double travel =
-      t.Num("path_speed_m_per_s") * std::max(0.0, t.Num("duration_s") - t.Num("tracking_start_s"));
-  const double x_lo = std::min(x0, x0 + travel) - w_.Num("plate_overhang_m");
-  const double x_hi = std::max(x0, x0 + travel) + w_.Num("plate_overhang_m");
-  const int n =
-      profile_.type == ProfileType::kSine
-          ? std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / w_.Num("profile_segment_m"))))
-          : 1;
+SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.As<SpringPlateParams>()) {
+  const TaskParams& t = s.task;
+  stiffness_ = w_.Stiffness();
+  profile_ = w_.Profile(t.path_start_x_m);
+  const double x0 = t.path_start_x_m;
+  const double travel = t.PathTravel_m();
+  const double x_lo = std::min(x0, x0 + travel) - w_.plate_overhang_m;
+  const double x_hi = std::max(x0, x0 + travel) + w_.plate_overhang_m;
+  const int n = profile_.type == ProfileType::kSine
+                    ? std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / w_.profile_segment_m)))
+                    : 1;
 
   std::ostringstream wb, c;
   double z_min = 0.0;
-  wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.Choice("profile") << ", " << n
+  wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.ProfileName() << ", " << n
      << " segment(s) from x = " << F(x_lo) << " to " << F(x_hi) << " m -->\n"
      << "    <body name=\"plate\" pos=\"0 0 0\">\n"
      << "      <joint name=\"plate_z\" type=\"slide\" axis=\"0 0 1\" stiffness=\""
-     << F(stiffness_.At(0.0)) << "\" damping=\"" << F(w_.Num("plate_damping_N_s_per_m"))
-     << "\"/>\n";
+     << F(stiffness_.At(0.0)) << "\" damping=\"" << F(w_.plate_damping_N_s_per_m) << "\"/>\n";
   for (int i = 0; i < n; ++i) {
     // Segment i is the chord from (xa, ha) to (xb, hb); the box hangs below it.
     const double xa = x_lo + (x_hi - x_lo) * i / n, xb = x_lo + (x_hi - x_lo) * (i + 1) / n;
@@ -82,8 +79,8 @@ SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.values) {
        << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
        << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
     c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name
-      << "\" condim=\"1\" solref=\"" << F(w_.Num("contact_timeconst_s")) << " 1\" solimp=\""
-      << F(w_.Num("contact_impedance")) << " " << F(w_.Num("contact_impedance")) << " 0.001\"/>\n";
+      << "\" condim=\"1\" solref=\"" << F(w_.contact_timeconst_s) << " 1\" solimp=\""
+      << F(w_.contact_impedance) << " " << F(w_.contact_impedance) << " 0.001\"/>\n";
     fragment_.surface_geoms.push_back(name);
   }
   wb << "    </body>\n";
@@ -94,7 +91,6 @@ SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.values) {
   fragment_.worldbody = wb.str();
   fragment_.contact = c.str();
   fragment_.asset = "    <material name=\"plate\" rgba=\"0.85 0.55 0.25 1\"/>\n";
-  fragment_.bodies = {"plate"};
   extra_names_ = {"plate_z_m", "surface_z_m", "k_e_N_per_m"};
 }
 
@@ -103,7 +99,7 @@ void SpringPlate::Bind(mjModel* m, const std::string& model_name) {
   plate_jnt_ = RequireId(m, mjOBJ_JOINT, "plate_z", model_name);
   plate_qpos_ = m->jnt_qposadr[plate_jnt_];
   plate_dof_ = m->jnt_dofadr[plate_jnt_];
-  SetSubtreeMass(m, plate_body_, w_.Num("plate_mass_kg"));
+  SetSubtreeMass(m, plate_body_, w_.plate_mass_kg);
 }
 
 void SpringPlate::BeforeStep(mjModel* m, mjData* d, double t_s) const {

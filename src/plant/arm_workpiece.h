@@ -69,7 +69,7 @@ class SpringPlate final : public ArmWorkpiece {
   const SpringStiffness& stiffness() const { return stiffness_; }
 
  private:
-  ParamValues w_;
+  SpringPlateParams w_;
   SpringStiffness stiffness_;
   SurfaceProfile profile_;
   MjcfFragment fragment_;

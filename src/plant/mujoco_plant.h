@@ -36,6 +36,7 @@ class MujocoPlant : public Plant {
   PlantReading Read() const override { return reading_; }
   AdvanceResult Advance(Tick k, double x_c_m, double z_c_m, const PathState& path) override;
   std::string ModelXml() const override { return model_xml_; }
+  const std::string& ModelName() const override { return model_name_; }
   const mjModel* model() const override { return m_.get(); }
   const mjData* data() const override { return d_.get(); }
 
@@ -62,7 +63,6 @@ class MujocoPlant : public Plant {
   mjData* d() { return d_.get(); }
   const mjModel* m() const { return m_.get(); }
   const mjData* d() const { return d_.get(); }
-  int substeps() const { return n_sub_; }
   double period_s() const { return period_s_; }
   const std::string& model_name() const { return model_name_; }
 

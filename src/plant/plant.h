@@ -55,6 +55,8 @@ class Plant {
   // The MJCF as simulated (every run-time parameter written back).
   virtual std::string ModelXml() const = 0;
 
+  // The model file's name, for messages.
+  virtual const std::string& ModelName() const = 0;
   virtual const mjModel* model() const = 0;
   virtual const mjData* data() const = 0;
 };

@@ -10,11 +10,10 @@
 namespace fb {
 
 SliderPlant::SliderPlant(const Scenario& s)
-    : MujocoPlant(LoadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),
-                  s.period_s(), s.timestep_s(),
-                  IntegratorFromName(s.physics.Choice("integrator"))) {
-  const ParamValues& p = s.plant.values;
-  const ParamValues& w = s.workpiece.values;
+    : MujocoPlant(LoadModelFile(s.plant.As<SliderParams>().model), s.plant.As<SliderParams>().model,
+                  s.period_s(), s.timestep_s(), IntegratorFromName(s.physics.integrator)) {
+  const SliderParams& p = s.plant.As<SliderParams>();
+  const SpringPlateParams& w = s.workpiece.As<SpringPlateParams>();
   const std::string& name = model_name();
   mjModel* mm = m();
 
@@ -29,26 +28,26 @@ SliderPlant::SliderPlant(const Scenario& s)
   const int plate_body = RequireId(mm, mjOBJ_BODY, "plate", name);
 
   // Plant parameters (eq. 48 friction; the slide's own mass m).
-  SetSubtreeMass(mm, tool_body, p.Num("tool_mass_kg"));
-  mm->dof_damping[tool_dof_] = p.Num("viscous_friction_N_s_per_m");
-  mm->dof_frictionloss[tool_dof_] = p.Num("coulomb_friction_N");
-  servo_.estimated_mass_kg = p.Num("estimated_mass_kg");
-  servo_.omega_rad_per_s = 2.0 * M_PI * p.Num("servo_frequency_Hz");
-  servo_.zeta = p.Num("servo_damping_ratio");
+  SetSubtreeMass(mm, tool_body, p.tool_mass_kg);
+  mm->dof_damping[tool_dof_] = p.viscous_friction_N_s_per_m;
+  mm->dof_frictionloss[tool_dof_] = p.coulomb_friction_N;
+  servo_.estimated_mass_kg = p.estimated_mass_kg;
+  servo_.omega_rad_per_s = 2.0 * M_PI * p.servo_frequency_Hz;
+  servo_.zeta = p.servo_damping_ratio;
 
   // Workpiece: the plate on its spring; the contact far stiffer than k_e.
-  SetSubtreeMass(mm, plate_body, w.Num("plate_mass_kg"));
-  mm->dof_damping[plate_dof_] = w.Num("plate_damping_N_s_per_m");
-  stiffness_ = SpringStiffnessFrom(w);
-  profile_ = SurfaceProfileFrom(w, s.task.Num("path_start_x_m"));
+  SetSubtreeMass(mm, plate_body, w.plate_mass_kg);
+  mm->dof_damping[plate_dof_] = w.plate_damping_N_s_per_m;
+  stiffness_ = w.Stiffness();
+  profile_ = w.Profile(s.task.path_start_x_m);
   mm->jnt_stiffness[plate_jnt_] = stiffness_.At(0.0);
   const int pair = RequireId(mm, mjOBJ_PAIR, "roller_plate", name);
-  mm->pair_solref[mjNREF * pair + 0] = w.Num("contact_timeconst_s");
-  mm->pair_solimp[mjNIMP * pair + 0] = w.Num("contact_impedance");
-  mm->pair_solimp[mjNIMP * pair + 1] = w.Num("contact_impedance");
+  mm->pair_solref[mjNREF * pair + 0] = w.contact_timeconst_s;
+  mm->pair_solimp[mjNIMP * pair + 0] = w.contact_impedance;
+  mm->pair_solimp[mjNIMP * pair + 1] = w.contact_impedance;
   mj_setConst(mm, d());
   plate_weight_N_ = mm->body_subtreemass[plate_body] * (-mm->opt.gravity[2]);
-  initial_gap_m_ = s.task.Num("initial_gap_m");
+  initial_gap_m_ = s.task.initial_gap_m;
 
   SetContactGeoms({RequireId(mm, mjOBJ_GEOM, "roller", name)},
                   {RequireId(mm, mjOBJ_GEOM, "plate", name)});

@@ -14,14 +14,39 @@
 
 namespace fb {
 
+// The /plant section of type slider.
+struct SliderParams {
+  std::string model = "slider.xml";
+  double tool_mass_kg = 1.0;
+  double estimated_mass_kg = 0.8;
+  double viscous_friction_N_s_per_m = 1.0;
+  double coulomb_friction_N = 3.0;
+  double servo_frequency_Hz = 40.0;
+  double servo_damping_ratio = 1.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v(model, Choice("model", {"slider.xml"}, "MJCF file in models/"));
+    v(tool_mass_kg,
+      Number("tool_mass_kg", 0.01, 100.0, "mass m of the moving tool (slide, sensor, roller)"));
+    v(estimated_mass_kg, Number("estimated_mass_kg", 0.01, 100.0,
+                                "mass m'' the servo believes (model mismatch, paper §IV-A)"));
+    v(viscous_friction_N_s_per_m, NonNegative("viscous_friction_N_s_per_m", "c_v of eq. 48"));
+    v(coulomb_friction_N, NonNegative("coulomb_friction_N", "F_c of eq. 48"));
+    v(servo_frequency_Hz, Number("servo_frequency_Hz", 0.1, 1000.0,
+                                 "natural frequency of the PD position servo (high gain)"));
+    v(servo_damping_ratio, Number("servo_damping_ratio", 0.01, 10.0, "damping ratio of the servo"));
+  }
+};
+
 // The position servo of the slide, as an industrial drive does it: the 4 ms command is
 // interpolated linearly over the next period (fine interpolation, one period of delay) and
 // tracked by a PD law with velocity feed-forward and gravity compensation, all computed with
 // the mass m'' the servo believes.
 struct SliderServo {
-  double estimated_mass_kg = 0.8;  // m''
+  double estimated_mass_kg = 0.0;  // m''
   double omega_rad_per_s = 0.0;    // servo natural frequency
-  double zeta = 1.0;
+  double zeta = 0.0;
   // Servo force [N] for target (z_t, ż_t) and state (z, ż):
   // m'' (ω²(z_t − z) + 2ζω (ż_t − ż) + g).
   double Force(double z_t, double z_t_dot, double z, double z_dot, double g) const {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/text.h"
+
 namespace fb {
 
 double SpringStiffness::At(double t_s) const {
@@ -22,29 +24,33 @@ double SurfaceProfile::HeightAt(double x_m) const {
   return 0.0;
 }
 
-ProfileType ParseProfile(const std::string& name) {
-  if (name == "plane") return ProfileType::kPlane;
-  if (name == "slope") return ProfileType::kSlope;
-  if (name == "sine") return ProfileType::kSine;
-  throw std::logic_error("unknown profile " + name);
+const EnumChoice<ProfileType>& SpringPlateParams::ProfileChoice() {
+  static const EnumChoice<ProfileType> kChoice =
+      ChoiceOf<ProfileType>("profile",
+                            {{"plane", ProfileType::kPlane},
+                             {"slope", ProfileType::kSlope},
+                             {"sine", ProfileType::kSine}},
+                            "surface under the path: flat, rising linearly, or sinusoidal");
+  return kChoice;
 }
 
-SpringStiffness SpringStiffnessFrom(const ParamValues& w) {
-  SpringStiffness k;
-  k.mean_N_per_m = w.Num("stiffness_N_per_m");
-  k.amplitude_N_per_m = w.Num("stiffness_amplitude_N_per_m");
-  k.frequency_rad_per_s = w.Num("stiffness_frequency_rad_per_s");
-  return k;
+const std::string& SpringPlateParams::ProfileName() const {
+  return EnumName(ProfileChoice(), profile);
 }
 
-SurfaceProfile SurfaceProfileFrom(const ParamValues& w, double start_x_m) {
-  SurfaceProfile p;
-  p.type = ParseProfile(w.Choice("profile"));
-  p.start_x_m = start_x_m;
-  p.grade = w.Num("slope_grade");
-  p.amplitude_m = w.Num("sine_amplitude_m");
-  p.wavelength_m = w.Num("sine_wavelength_m");
-  return p;
+std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s) {
+  if (timeconst_s >= 2.0 * timestep_s) return "";
+  return key + ": " + NumberText(timeconst_s) +
+         " is below 2 * timestep_s = " + NumberText(2.0 * timestep_s) +
+         " (MuJoCo would silently clamp it)";
+}
+
+std::string CheckSpringPlate(const SpringPlateParams& p, const SectionContext& cx) {
+  if (p.stiffness_amplitude_N_per_m >= p.stiffness_N_per_m)
+    return "stiffness_amplitude_N_per_m: " + NumberText(p.stiffness_amplitude_N_per_m) +
+           " must be below stiffness_N_per_m (" + NumberText(p.stiffness_N_per_m) +
+           ") so that k_e(t) stays positive";
+  return CheckTimeConstant("contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s);
 }
 
 }  // namespace fb

@@ -78,7 +78,6 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
       << "\"/>\n";
     f.surface_geoms.push_back("tape_seg" + id);
     f.hinge_joints.push_back("tape_hinge" + id);
-    f.bodies.push_back("tape_seg" + id);
   }
   // The far end, inside the last segment.
   const int depth = n;
@@ -93,7 +92,6 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
       << "mass=\"" << F(kEndCapMass_kg) << "\" pos=\"" << V3(0.015, 0.0, 0.0) << "\" size=\""
       << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
     w << Indent(depth) << "</body>\n";
-    f.bodies.push_back("tape_endcap");
   }
   for (int i = n - 1; i >= 0; --i) w << Indent(i) << "</body>\n";
 
@@ -105,7 +103,6 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
          "size=\"0.02 0.02 0.005\" pos=\"0 0 -0.005\"/>\n";
     w << "    </body>\n";
     f.stage_mocap_body = "tape_stage";
-    f.bodies.push_back("tape_stage");
     f.tendon = "    <spatial name=\"tape_support_spring\" stiffness=\"" +
                F(p.support_stiffness_N_per_m) + "\" damping=\"" + F(p.support_damping_N_s_per_m) +
                "\" springlength=\"" + F(p.support_spring_length_m) +
@@ -145,17 +142,17 @@ std::string StandaloneTapeMjcf(const MjcfFragment& f, const StandaloneOptions& o
   xml += "  <option timestep=\"" + F(o.timestep_s) + "\" integrator=\"" + o.integrator +
          "\" gravity=\"" + (o.gravity ? "0 0 -9.81" : "0 0 0") + "\"/>\n";
   xml += "  <size nconmax=\"100\" njmax=\"400\"/>\n";
-  xml += section("asset", f.asset, o.extra_asset);
+  xml += section("asset", f.asset, "");
   xml += section("default", f.defaults, "");
   xml += section(
       "worldbody",
       "    <light name=\"tape_key\" pos=\"0 -0.6 0.8\" dir=\"0 0.6 -0.8\"/>\n" + f.worldbody,
       o.extra_worldbody);
-  xml += section("contact", f.contact, o.extra_contact);
+  xml += section("contact", f.contact, "");
   xml += section("tendon", f.tendon, "");
   xml += section("equality", f.equality, "");
-  xml += section("actuator", f.actuator, o.extra_actuator);
-  xml += section("sensor", f.sensor, o.extra_sensor);
+  xml += section("actuator", f.actuator, "");
+  xml += section("sensor", f.sensor, "");
   xml += "</mujoco>\n";
   return xml;
 }

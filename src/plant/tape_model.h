@@ -24,7 +24,7 @@
 //   integrators treat joint damping implicitly, so the free tape is stable for any β; but the
 //   constraint solver does not see that implicit damping, so under a stiff roller contact
 //   heavy damping (ζ > 0.2 at 1 ms) chatters. RK4 integrates damping explicitly.
-// - the hinge armature is a numerical regulariser (see TapeParamTable's hinge_armature_kg_m2).
+// - the hinge armature is a numerical regulariser (see TapeParams' hinge_armature_kg_m2).
 // - tape geoms collide with nothing by default (contype = conaffinity = 0): contact with the
 //   tool comes only from explicit <pair>s, with stiff solref/solimp (MuJoCo's default contact
 //   lets a roller sink millimetres into the light segments).
@@ -56,20 +56,18 @@ struct MjcfFragment {
   std::vector<std::string> hinge_joints;
   // Mocap body carrying the spring base, moved by the plant ("" when support = clamped).
   std::string stage_mocap_body;
-  // Every body the fragment adds (segments, end cap or stage).
-  std::vector<std::string> bodies;
 };
 
 // The tape's MJCF. For every geom name in tool_geoms and every segment a contact <pair> is
 // emitted, so the host's roller geom name must be given here. Requires 1 <= segments <=
-// kMaxTapeSegments (throws std::invalid_argument otherwise; TapeParamTable bounds it).
+// kMaxTapeSegments (throws std::invalid_argument otherwise; TapeParams::Visit bounds it).
 MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::string>& tool_geoms);
 
 struct StandaloneOptions {
   double timestep_s = 0.0005;
   std::string integrator = "Euler";  // "Euler" | "RK4" | "implicit"
   bool gravity = true;               // −9.81 m/s² along z, or none
-  std::string extra_asset, extra_worldbody, extra_contact, extra_actuator, extra_sensor;
+  std::string extra_worldbody;       // e.g. a probe body pressing on the tape
 };
 
 // A complete <mujoco> model holding only the fragment (and the extras): for tests and probes.

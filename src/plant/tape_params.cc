@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "plant/surface.h"
+
 namespace fb {
 
 double TapeStageMotion::HeightAt(double t_s) const {
@@ -35,45 +37,33 @@ double TapeParams::StiffnessDampingCoefficient_s() const {
   return 2.0 * damping_ratio / CantileverOmega1_rad_per_s();
 }
 
-TapeSupport ParseTapeSupport(const std::string& name) {
-  if (name == "clamped") return TapeSupport::kClamped;
-  if (name == "elastic") return TapeSupport::kElastic;
-  if (name == "moving_elastic") return TapeSupport::kMovingElastic;
-  throw std::logic_error("unknown tape support " + name);
+const EnumChoice<TapeSupport>& TapeParams::SupportChoice() {
+  static const EnumChoice<TapeSupport> kChoice = ChoiceOf<TapeSupport>(
+      "support",
+      {{"clamped", TapeSupport::kClamped},
+       {"elastic", TapeSupport::kElastic},
+       {"moving_elastic", TapeSupport::kMovingElastic}},
+      "far end: clamped (experiment 1; the jaw lets the tape slide axially, so bending "
+      "is pure), on a vertical spring (experiment 2), or on a spring whose base rides "
+      "a linear stage (experiment 3)");
+  return kChoice;
 }
 
-StageProfile ParseStageProfile(const std::string& name) {
-  if (name == "none") return StageProfile::kNone;
-  if (name == "sine") return StageProfile::kSine;
-  if (name == "triangle") return StageProfile::kTriangle;
-  throw std::logic_error("unknown stage profile " + name);
+const EnumChoice<StageProfile>& TapeParams::StageProfileChoice() {
+  static const EnumChoice<StageProfile> kChoice = ChoiceOf<StageProfile>(
+      "stage_profile",
+      {{"none", StageProfile::kNone},
+       {"sine", StageProfile::kSine},
+       {"triangle", StageProfile::kTriangle}},
+      "motion of the stage carrying the spring base (moving_elastic): none, sine, or "
+      "triangle wave (the paper gives no profile; a slow sine is the default)");
+  return kChoice;
 }
 
-TapeParams TapeParamsFrom(const ParamValues& v) {
-  TapeParams p;
-  p.length_m = v.Num("length_m");
-  p.width_m = v.Num("width_m");
-  p.thickness_m = v.Num("thickness_m");
-  p.youngs_modulus_Pa = v.Num("youngs_modulus_Pa");
-  p.density_kg_per_m3 = v.Num("density_kg_per_m3");
-  p.damping_ratio = v.Num("damping_ratio");
-  p.segments = v.Int("segments");
-  p.hinge_armature_kg_m2 = v.Num("hinge_armature_kg_m2");
-  p.support = ParseTapeSupport(v.Choice("support"));
-  p.support_stiffness_N_per_m = v.Num("support_stiffness_N_per_m");
-  p.support_damping_N_s_per_m = v.Num("support_damping_N_s_per_m");
-  p.support_spring_length_m = v.Num("support_spring_length_m");
-  p.stage.profile = ParseStageProfile(v.Choice("stage_profile"));
-  p.stage.amplitude_m = v.Num("stage_amplitude_m");
-  p.stage.frequency_Hz = v.Num("stage_frequency_Hz");
-  p.stage.start_s = v.Num("stage_start_s");
-  p.clamp_timeconst_s = v.Num("clamp_timeconst_s");
-  p.clamp_x_m = v.Num("clamp_x_m");
-  p.top_z_m = v.Num("top_z_m");
-  p.contact_timeconst_s = v.Num("contact_timeconst_s");
-  p.contact_impedance = v.Num("contact_impedance");
-  p.contact_friction = v.Num("contact_friction");
-  return p;
+std::string CheckTape(const TapeParams& p, const SectionContext& cx) {
+  std::string err = CheckTimeConstant("contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s);
+  if (err.empty()) err = CheckTimeConstant("clamp_timeconst_s", p.clamp_timeconst_s, cx.timestep_s);
+  return err;
 }
 
 }  // namespace fb

@@ -6,13 +6,12 @@
 // width along y centred on y = 0, its thickness along z; at rest (straight, before gravity sag)
 // the top surface is at z = top_z_m. The far end is at x = clamp_x_m + length_m.
 //
-// TapeParamTable() is header-only so that the scenario layer can declare /workpiece "tape"
-// without linking the MuJoCo plant library; it depends on core/params.h only.
+// The parameters are declared once, in TapeParams::Visit; the struct depends on core only.
 #pragma once
 
 #include <string>
 
-#include "core/params.h"
+#include "core/section.h"
 
 namespace fb {
 
@@ -29,6 +28,10 @@ struct TapeStageMotion {
   // A sin(2π f τ); triangle: a triangle wave of peak A rising from 0 at τ = 0 (τ = t − start_s).
   double HeightAt(double t_s) const;
 };
+
+// Upper bound on segments: Debian's tinyxml2 refuses XML nested deeper than about 96 elements,
+// and the chain is one nested body per segment.
+constexpr int kMaxTapeSegments = 80;
 
 struct TapeParams {
   // The strip (paper §V: 500 × 20 × 1 mm steel).
@@ -77,84 +80,78 @@ struct TapeParams {
   double CantileverOmega1_rad_per_s() const;
   // β of the stiffness-proportional damping [s]: hinge damping = β × hinge stiffness.
   double StiffnessDampingCoefficient_s() const;
+
+  template <class V>
+  void Visit(V& v) {
+    v(length_m, Number("length_m", 0.01, 10.0,
+                       "free length L of the strip between the clamped end and the far end"));
+    v(width_m, Number("width_m", 1e-4, 1.0, "width b of the strip (along y)"));
+    v(thickness_m,
+      Number("thickness_m", 1e-5, 0.1, "thickness h of the strip (along z); I = b h^3 / 12"));
+    v(youngs_modulus_Pa, Number("youngs_modulus_Pa", 1e6, 1e13,
+                                "Young's modulus E of the strip material (steel 200e9)"));
+    v(density_kg_per_m3,
+      Number("density_kg_per_m3", 1.0, 1e5, "density rho of the strip material (steel 7850)"));
+    v(damping_ratio,
+      Number("damping_ratio", 0.0, 0.2,
+             "structural damping: damping ratio of the first clamped-free bending mode; hinge "
+             "damping = (2 zeta / omega_1) x hinge stiffness (stiffness-proportional). Above "
+             "0.2 a stiff roller contact chatters at 1 ms steps; RK4 (explicit damping) needs "
+             "<= 0.02 at N = 80 and 1 ms"));
+    v(segments,
+      Integer("segments", 4, kMaxTapeSegments,
+              "number N of rigid segments of the hinged chain; stiffness error falls as 1/N^2 "
+              "(40: the SPEC 4 cases within 0.6 %, a load 0.1 m from a clamp 1.3 %; see "
+              "scripts/tape_convergence.sh)"));
+    v(hinge_armature_kg_m2,
+      NonNegative("hinge_armature_kg_m2",
+                  "rotor inertia added to every hinge, a numerical regulariser: without it "
+                  "the light segments chatter under the roller. 1e-4 keeps the contact clean "
+                  "for N <= 80 at 0.25-1 ms steps; it lowers the cantilever's bending "
+                  "frequencies f1/f2/f3 by 0.1/3/18 % at N = 40. 2e-5 (0.7/4.6 % on f2/f3) "
+                  "suffices when contact_timeconst_s >= 4 timestep_s"));
+    v(support, SupportChoice());
+    v(support_stiffness_N_per_m,
+      Number("support_stiffness_N_per_m", 0.0, 1e7,
+             "stiffness k_s of the far-end vertical spring (elastic supports; 0 leaves the far "
+             "end free, a cantilever). The paper gives no value; 300 N/m is comparable to the "
+             "clamped tape's 512 N/m"));
+    v(support_damping_N_s_per_m,
+      NonNegative("support_damping_N_s_per_m",
+                  "viscous damping of the far-end spring (elastic supports)"));
+    v(support_spring_length_m,
+      Number("support_spring_length_m", 0.01, 10.0,
+             "rest length of the far-end spring; its base sits this far below the tape's "
+             "neutral axis"));
+    v(stage.profile, StageProfileChoice());
+    v(stage.amplitude_m, Number("stage_amplitude_m", 0.0, 0.1,
+                                "peak vertical displacement of the stage from its rest height"));
+    v(stage.frequency_Hz,
+      Number("stage_frequency_Hz", 0.0, 100.0, "frequency of the stage motion"));
+    v(stage.start_s,
+      NonNegative("stage_start_s", "time at which the stage starts moving (at phase 0, rising)"));
+    v(clamp_timeconst_s,
+      Number("clamp_timeconst_s", 1e-5, 1.0,
+             "MuJoCo solref time constant of the far clamp's weld (support = clamped); >= 2 "
+             "timestep_s. The weld holds a 1 kg jaw, so even 0.02 s softens the clamped "
+             "tape by < 0.01 %"));
+    v(clamp_x_m, Number("clamp_x_m", -10.0, 10.0,
+                        "world x of the clamped (near) end; the tape extends along +x"));
+    v(top_z_m, Number("top_z_m", -10.0, 10.0,
+                      "world z of the tape's top surface at rest (straight, before gravity sag)"));
+    v(contact_timeconst_s,
+      Number("contact_timeconst_s", 1e-5, 1.0,
+             "MuJoCo solref time constant of the roller-tape contacts; >= 2 timestep_s"));
+    v(contact_impedance, Number("contact_impedance", 0.5, 0.9999,
+                                "MuJoCo solimp d of the roller-tape contacts (stiffer towards 1)"));
+    v(contact_friction,
+      NonNegative("contact_friction", "sliding friction coefficient of the roller on the tape"));
+  }
+  static const EnumChoice<TapeSupport>& SupportChoice();
+  static const EnumChoice<StageProfile>& StageProfileChoice();
 };
 
-// Upper bound on segments: Debian's tinyxml2 refuses XML nested deeper than about 96 elements,
-// and the chain is one nested body per segment.
-constexpr int kMaxTapeSegments = 80;
-
-// The /workpiece "tape" declaration rows (names carry units; defaults are TapeParams's).
-inline ParamTable TapeParamTable() {
-  const TapeParams d;
-  return {
-      NumberParam("length_m", d.length_m, 0.01, 10.0,
-                  "free length L of the strip between the clamped end and the far end"),
-      NumberParam("width_m", d.width_m, 1e-4, 1.0, "width b of the strip (along y)"),
-      NumberParam("thickness_m", d.thickness_m, 1e-5, 0.1,
-                  "thickness h of the strip (along z); I = b h^3 / 12"),
-      NumberParam("youngs_modulus_Pa", d.youngs_modulus_Pa, 1e6, 1e13,
-                  "Young's modulus E of the strip material (steel 200e9)"),
-      NumberParam("density_kg_per_m3", d.density_kg_per_m3, 1.0, 1e5,
-                  "density rho of the strip material (steel 7850)"),
-      NumberParam("damping_ratio", d.damping_ratio, 0.0, 0.2,
-                  "structural damping: damping ratio of the first clamped-free bending mode; hinge "
-                  "damping = (2 zeta / omega_1) x hinge stiffness (stiffness-proportional). Above "
-                  "0.2 a stiff roller contact chatters at 1 ms steps; RK4 (explicit damping) needs "
-                  "<= 0.02 at N = 80 and 1 ms"),
-      IntegerParam("segments", d.segments, 4, kMaxTapeSegments,
-                   "number N of rigid segments of the hinged chain; stiffness error falls as 1/N^2 "
-                   "(40: the SPEC 4 cases within 0.6 %, a load 0.1 m from a clamp 1.3 %; see "
-                   "scripts/tape_convergence.sh)"),
-      NonNegativeParam("hinge_armature_kg_m2", d.hinge_armature_kg_m2,
-                       "rotor inertia added to every hinge, a numerical regulariser: without it "
-                       "the light segments chatter under the roller. 1e-4 keeps the contact clean "
-                       "for N <= 80 at 0.25-1 ms steps; it lowers the cantilever's bending "
-                       "frequencies f1/f2/f3 by 0.1/3/18 % at N = 40. 2e-5 (0.7/4.6 % on f2/f3) "
-                       "suffices when contact_timeconst_s >= 4 timestep_s"),
-      ChoiceParam("support", {"clamped", "elastic", "moving_elastic"}, "clamped",
-                  "far end: clamped (experiment 1; the jaw lets the tape slide axially, so bending "
-                  "is pure), on a vertical spring (experiment 2), or on a spring whose base rides "
-                  "a linear stage (experiment 3)"),
-      NumberParam(
-          "support_stiffness_N_per_m", d.support_stiffness_N_per_m, 0.0, 1e7,
-          "stiffness k_s of the far-end vertical spring (elastic supports; 0 leaves the far "
-          "end free, a cantilever). The paper gives no value; 300 N/m is comparable to the "
-          "clamped tape's 512 N/m"),
-      NonNegativeParam("support_damping_N_s_per_m", d.support_damping_N_s_per_m,
-                       "viscous damping of the far-end spring (elastic supports)"),
-      NumberParam("support_spring_length_m", d.support_spring_length_m, 0.01, 10.0,
-                  "rest length of the far-end spring; its base sits this far below the tape's "
-                  "neutral axis"),
-      ChoiceParam("stage_profile", {"none", "sine", "triangle"}, "sine",
-                  "motion of the stage carrying the spring base (moving_elastic): none, sine, or "
-                  "triangle wave (the paper gives no profile; a slow sine is the default)"),
-      NumberParam("stage_amplitude_m", d.stage.amplitude_m, 0.0, 0.1,
-                  "peak vertical displacement of the stage from its rest height"),
-      NumberParam("stage_frequency_Hz", d.stage.frequency_Hz, 0.0, 100.0,
-                  "frequency of the stage motion"),
-      NonNegativeParam("stage_start_s", d.stage.start_s,
-                       "time at which the stage starts moving (at phase 0, rising)"),
-      NumberParam("clamp_timeconst_s", d.clamp_timeconst_s, 1e-5, 1.0,
-                  "MuJoCo solref time constant of the far clamp's weld (support = clamped); >= 2 "
-                  "timestep_s. The weld holds a 1 kg jaw, so even 0.02 s softens the clamped "
-                  "tape by < 0.01 %"),
-      NumberParam("clamp_x_m", d.clamp_x_m, -10.0, 10.0,
-                  "world x of the clamped (near) end; the tape extends along +x"),
-      NumberParam("top_z_m", d.top_z_m, -10.0, 10.0,
-                  "world z of the tape's top surface at rest (straight, before gravity sag)"),
-      NumberParam("contact_timeconst_s", d.contact_timeconst_s, 1e-5, 1.0,
-                  "MuJoCo solref time constant of the roller-tape contacts; >= 2 timestep_s"),
-      NumberParam("contact_impedance", d.contact_impedance, 0.5, 0.9999,
-                  "MuJoCo solimp d of the roller-tape contacts (stiffer towards 1)"),
-      NonNegativeParam("contact_friction", d.contact_friction,
-                       "sliding friction coefficient of the roller on the tape"),
-  };
-}
-
-// TapeParams from values validated against TapeParamTable().
-TapeParams TapeParamsFrom(const ParamValues& values);
-
-TapeSupport ParseTapeSupport(const std::string& name);    // "clamped" | "elastic" | ...
-StageProfile ParseStageProfile(const std::string& name);  // "none" | "sine" | "triangle"
+// The tape's time constants are ones MuJoCo does not clamp (>= 2 timestep_s).
+std::string CheckTape(const TapeParams& p, const SectionContext& cx);
 
 }  // namespace fb

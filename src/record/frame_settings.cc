@@ -12,14 +12,14 @@ std::string Px(int w, int h) { return std::to_string(w) + " x " + std::to_string
 
 }  // namespace
 
-FrameSettings FrameSettingsFrom(const ParamValues& o) {
+FrameSettings FrameSettingsFrom(const OutputParams& o) {
   FrameSettings fs;
-  fs.fps = o.Num("frames_per_s");
-  fs.width_px = o.Int("frames_width_px");
-  fs.height_px = o.Int("frames_height_px");
-  fs.camera = o.Choice("frames_camera");
-  fs.overlay = o.Bool("frames_overlay");
-  fs.contact_forces = o.Bool("frames_contact_forces");
+  fs.fps = o.frames_per_s;
+  fs.width_px = o.frames_width_px;
+  fs.height_px = o.frames_height_px;
+  fs.camera = o.frames_camera;
+  fs.overlay = o.frames_overlay;
+  fs.contact_forces = o.frames_contact_forces;
   return fs;
 }
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/params.h"
 #include "core/ticks.h"
+#include "record/outputs.h"
 
 namespace fb {
 
@@ -23,18 +23,20 @@ bool RenderingAvailable();
 
 // What to render; the scenario's /outputs/frames_* rows.
 struct FrameSettings {
-  double fps = 20.0;            // frames per second of simulated time [1/s]
-  int width_px = 640;           // <= the model's visual/global offwidth
-  int height_px = 480;          // <= the model's visual/global offheight
-  std::string camera = "side";  // a camera of the model by name, or "free" (MuJoCo's default view)
-  bool overlay = true;          // time, forces, controller and σ in the top-left corner
-  bool contact_forces = true;   // MuJoCo's contact point and contact force visualisation
-  std::string controller;       // controller name shown in the overlay, e.g. "dahi (exp)"
-  int encoder_threads = 1;      // PNG encoding workers off the simulation thread
+  // Defaults: those of /outputs.
+  double fps = OutputParams{}.frames_per_s;         // frames per second of simulated time [1/s]
+  int width_px = OutputParams{}.frames_width_px;    // <= the model's visual/global offwidth
+  int height_px = OutputParams{}.frames_height_px;  // <= the model's visual/global offheight
+  // A camera of the model by name, or "free" (MuJoCo's default view).
+  std::string camera = OutputParams{}.frames_camera;
+  bool overlay = OutputParams{}.frames_overlay;  // time, forces, controller and σ, top left
+  bool contact_forces = OutputParams{}.frames_contact_forces;  // MuJoCo's contact visualisation
+  std::string controller;   // controller name shown in the overlay, e.g. "dahi (exp)"
+  int encoder_threads = 1;  // PNG encoding workers off the simulation thread
 };
 
 // The /outputs/frames_* rows of a scenario (controller label and threads left to the caller).
-FrameSettings FrameSettingsFrom(const ParamValues& outputs);
+FrameSettings FrameSettingsFrom(const OutputParams& outputs);
 // The camera's id in m (-1 for "free"); throws InputError naming /outputs/frames_camera and
 // listing the model's cameras when there is none of that name.
 int FrameCameraId(const mjModel* m, const std::string& model_name, const std::string& camera);

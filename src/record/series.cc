@@ -20,12 +20,6 @@ std::size_t Series::Index(const std::string& name) const {
   throw std::out_of_range("no column named " + name);
 }
 
-bool Series::Has(const std::string& name) const {
-  for (const std::string& n : names_)
-    if (n == name) return true;
-  return false;
-}
-
 std::vector<double> Series::Column(const std::string& name) const {
   const std::size_t c = Index(name);
   std::vector<double> out(rows());

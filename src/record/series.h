@@ -22,7 +22,6 @@ class Series {
   double At(std::size_t row, std::size_t col) const { return data_[row * names_.size() + col]; }
   // Index of a column; throws std::out_of_range for an unknown name.
   std::size_t Index(const std::string& name) const;
-  bool Has(const std::string& name) const;
   std::vector<double> Column(const std::string& name) const;
 
   // CSV with a header row; numbers as %.10g, so the same run gives the same bytes.

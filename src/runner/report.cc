@@ -52,14 +52,14 @@ ordered_json StatsJson(const SeriesStats& s) {
 ordered_json WindowJson(const Window& w) { return ordered_json::array({w.t0_s, w.t1_s}); }
 
 MetricsConfig ConfigOf(const Scenario& s) {
-  const double duration = s.task.Num("duration_s");
-  const double t_track = s.task.Num("tracking_start_s");
+  const double duration = s.task.duration_s;
+  const double t_track = s.task.tracking_start_s;
+  const MetricsParams& mp = s.metrics.As<MetricsParams>();
   MetricsConfig cfg;
-  cfg.contact_threshold_N = s.metrics.Num("contact_threshold_N");
-  cfg.settling_band_pct = s.metrics.Num("settling_band_pct");
+  cfg.contact_threshold_N = mp.contact_threshold_N;
+  cfg.settling_band_pct = mp.settling_band_pct;
   cfg.contact = Window{0.0, t_track};
-  cfg.tracking =
-      Window{std::min(duration, t_track + s.metrics.Num("settling_allowance_s")), duration};
+  cfg.tracking = Window{std::min(duration, t_track + mp.settling_allowance_s), duration};
   cfg.period_s = s.period_s();
   return cfg;
 }
@@ -107,7 +107,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   ctl["type"] = s.controller.type;
   if (!s.controller.mode.empty()) ctl["mode"] = s.controller.mode;
   ctl["preset"] = s.controller.preset;
-  for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.values, T))
+  for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.config, T))
     ctl[k] = v;
   m["controller"] = ctl;
   ordered_json windows;

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "plant/mujoco_guard.h"
+#include "record/outputs.h"
 #include "record/renderer.h"
 #include "record/result_folder.h"
 #include "runner/prepared.h"
@@ -48,20 +49,21 @@ std::string ControllerLabel(const Scenario& s) {
 }
 
 bool WantsFrames(const Scenario& s, const RunOptions& opt) {
-  return opt.frames || opt.video || s.outputs.Bool("frames") || s.outputs.Bool("video");
+  const OutputParams& o = s.outputs.As<OutputParams>();
+  return opt.frames || opt.video || o.frames || o.video;
 }
 
 // The frame recorder, when frames are asked for and there is a result folder to put them in.
 std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const Plant& plant,
                                                  const ResultFolder& folder, Tick ticks) {
-  FrameSettings fs = FrameSettingsFrom(s.outputs);
+  FrameSettings fs = FrameSettingsFrom(s.outputs.As<OutputParams>());
   fs.controller = ControllerLabel(s);
   // Encoders beside the simulation thread, leaving it (and llvmpipe) a core.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   fs.encoder_threads = std::max(1, std::min(2, cores - 1));
   try {
-    return std::make_unique<FrameRecorder>(plant.model(), s.plant.values.Choice("model"), fs,
-                                           s.period_s(), ticks, folder.Path("frames"));
+    return std::make_unique<FrameRecorder>(plant.model(), plant.ModelName(), fs, s.period_s(),
+                                           ticks, folder.Path("frames"));
   } catch (const InputError& e) {
     throw InputError(s.source + ": " + e.what());  // name the scenario file too
   }
@@ -180,9 +182,9 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   if (frames) {
     frame_stats = frames->Finish();
     r.frames_written = frame_stats.frames_written;
-    if (opt.video || s.outputs.Bool("video")) {
-      const std::string why =
-          AssembleVideo(frame_stats.dir, s.outputs.Num("frames_per_s"), folder->Path("video.mp4"));
+    if (opt.video || s.outputs.As<OutputParams>().video) {
+      const std::string why = AssembleVideo(
+          frame_stats.dir, s.outputs.As<OutputParams>().frames_per_s, folder->Path("video.mp4"));
       if (why.empty())
         video = "video.mp4";
       else

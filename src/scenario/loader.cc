@@ -8,14 +8,11 @@
 #include <set>
 #include <sstream>
 
-#include "control/registry.h"
 #include "core/errors.h"
 #include "core/text.h"
 #include "core/ticks.h"
 #include "scenario/json_strict.h"
 #include "scenario/scenario.h"
-#include "scenario/tables.h"
-#include "sensing/sensor_model.h"
 
 namespace fb {
 namespace {
@@ -147,31 +144,42 @@ const json& Member(const json& doc, const std::string& key) {
 }
 
 // A section whose table depends on its "type" key.
-TypedSection ReadTyped(const Context& cx, const json& doc, const std::string& key,
-                       const std::map<std::string, ParamTable>& tables,
-                       const std::string& default_type, ordered_json* echo) {
+Section ReadTyped(const Context& cx, const json& doc, const std::string& key,
+                  const std::vector<SectionType>& types, const std::string& default_type,
+                  ordered_json* echo) {
   const std::string ptr = "/" + key;
   const json& obj = Member(doc, key);
   ExpectObject(cx, obj, ptr);
-  TypedSection s;
+  Section s;
   s.type = default_type;
   if (obj.contains("type")) {
     if (!obj["type"].is_string()) cx.Fail(ptr + "/type", "expected a string");
     s.type = obj["type"].get<std::string>();
   }
-  auto it = tables.find(s.type);
-  if (it == tables.end()) {
+  const SectionType* t = FindType(types, s.type);
+  if (!t) {
     std::string names;
-    for (const auto& [n, t] : tables) names += (names.empty() ? "" : ", ") + n;
+    for (const SectionType& e : types) names += (names.empty() ? "" : ", ") + e.name;
     cx.Fail(ptr + "/type", "unknown type \"" + s.type + "\"; expected one of: " + names);
   }
-  s.values = ParamValues::Defaults(it->second);
-  ReadTable(cx, obj, it->second, ptr, &s.values, {"type"});
+  ParamValues values = ParamValues::Defaults(t->table);
+  ReadTable(cx, obj, t->table, ptr, &values, {"type"});
+  s.config = t->bind(values);
   ordered_json e = ordered_json::object();
   e["type"] = s.type;
-  e.update(TableToJson(s.values, it->second));
+  e.update(TableToJson(values, t->table));
   (*echo)[key] = e;
   return s;
+}
+
+// Runs a section's cross-field check, naming "<ptr>/<key>" on failure.
+void CheckSection(const Context& cx, const SectionType& t, const std::any& config,
+                  const SectionContext& sx, const std::string& ptr) {
+  if (!t.check) return;
+  const std::string err = t.check(config, sx);
+  if (err.empty()) return;
+  const auto colon = err.find(": ");
+  cx.Fail(ptr + "/" + err.substr(0, colon), err.substr(colon + 2));
 }
 
 ParamValues ReadPlain(const Context& cx, const json& doc, const std::string& key,
@@ -183,7 +191,16 @@ ParamValues ReadPlain(const Context& cx, const json& doc, const std::string& key
   return v;
 }
 
-ControllerSection ReadController(const Context& cx, const json& control, double period_s,
+// A section without a type whose struct is registered from above.
+Section ReadRegistered(const Context& cx, const json& doc, const std::string& key,
+                       const SectionType& t, ordered_json* echo) {
+  Section s;
+  s.config = t.bind(ReadPlain(cx, doc, key, t.table, echo));
+  return s;
+}
+
+ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema,
+                                 const json& control, const SectionContext& sx,
                                  ordered_json* echo) {
   const std::string ptr = "/control/controller";
   if (!control.contains("controller")) cx.Fail(ptr, "missing; a scenario names its controller");
@@ -193,46 +210,44 @@ ControllerSection ReadController(const Context& cx, const json& control, double 
     cx.Fail(ptr + "/type", "missing or not a string; expected a controller name");
   ControllerSection c;
   c.type = obj["type"].get<std::string>();
-  const ControllerEntry* entry = FindController(c.type);
+  const SectionType* entry = FindType(schema.controllers, c.type);
   if (!entry) {
     std::string names;
-    for (const ControllerEntry& e : ControllerRegistry())
-      names += (names.empty() ? "" : ", ") + e.name;
+    for (const SectionType& e : schema.controllers) names += (names.empty() ? "" : ", ") + e.name;
     cx.Fail(ptr + "/type", "unknown controller \"" + c.type + "\"; registered: " + names);
   }
-  const ParamTable table = entry->params();
-  c.values = ParamValues::Defaults(table);
+  const ParamTable& table = entry->table;
+  ParamValues values = ParamValues::Defaults(table);
   if (obj.contains("preset")) {
     if (!obj["preset"].is_string()) cx.Fail(ptr + "/preset", "expected a string");
     c.preset = obj["preset"].get<std::string>();
     std::string mode;
     if (FindParam(table, "mode")) {
-      mode = c.values.Choice("mode");
+      mode = values.Choice("mode");
       if (obj.contains("mode") && obj["mode"].is_string()) mode = obj["mode"].get<std::string>();
     }
-    const Preset* preset = FindPreset(c.preset, c.type, mode);
+    const Preset* preset = schema.FindPreset(c.preset, c.type, mode);
     if (!preset)
       cx.Fail(ptr + "/preset", "no preset \"" + c.preset + "\" for controller \"" + c.type + "\"" +
                                    (mode.empty() ? "" : " in mode \"" + mode + "\"") +
                                    " (forcebench list shows the presets)");
     for (const PresetValue& pv : preset->values) {
+      if (!FindParam(table, pv.name))
+        throw std::logic_error("preset " + preset->name + " sets undeclared " + pv.name);
       if (pv.choice.empty())
-        c.values.SetNum(pv.name, pv.number);
+        values.SetNum(pv.name, pv.number);
       else
-        c.values.SetChoice(pv.name, pv.choice);
+        values.SetChoice(pv.name, pv.choice);
     }
   }
-  ReadTable(cx, obj, table, ptr, &c.values, {"type", "preset"});
-  if (FindParam(table, "mode")) c.mode = c.values.Choice("mode");
-  const std::string err = entry->check(c.values, period_s);
-  if (!err.empty()) {
-    const auto colon = err.find(": ");
-    cx.Fail(ptr + "/" + err.substr(0, colon), err.substr(colon + 2));
-  }
+  ReadTable(cx, obj, table, ptr, &values, {"type", "preset"});
+  if (FindParam(table, "mode")) c.mode = values.Choice("mode");
+  c.config = entry->bind(values);
+  CheckSection(cx, *entry, c.config, sx, ptr);
   ordered_json e = ordered_json::object();
   e["type"] = c.type;
   if (!c.preset.empty()) e["preset"] = c.preset;
-  e.update(TableToJson(c.values, table));
+  e.update(TableToJson(values, table));
   (*echo)["controller"] = e;
   return c;
 }
@@ -262,7 +277,8 @@ const std::vector<std::string>& SectionKeys() {
   return kKeys;
 }
 
-Scenario Validate(const Context& cx, const json& doc, const std::string& run_name) {
+Scenario Validate(const Context& cx, const ScenarioSchema& schema, const json& doc,
+                  const std::string& run_name) {
   Scenario s;
   s.source = cx.source();
   s.name = run_name;
@@ -282,46 +298,40 @@ Scenario Validate(const Context& cx, const json& doc, const std::string& run_nam
   }
   r["seed"] = s.seed;
 
-  s.plant = ReadTyped(cx, doc, "plant", PlantTables(), "slider", &r);
-  s.workpiece = ReadTyped(cx, doc, "workpiece", WorkpieceTables(), "spring_plate", &r);
-  s.physics = ReadPlain(cx, doc, "physics", PhysicsTable(), &r);
-  s.control = ReadPlain(cx, doc, "control", ControlTable(), &r, {"controller"});
-  s.controller = ReadController(cx, Member(doc, "control"), s.period_s(), &r["control"]);
-  s.task = ReadPlain(cx, doc, "task", TaskTable(), &r);
-  s.sensor = ReadPlain(cx, doc, "sensor", SensorParamTable(), &r);
-  s.metrics = ReadPlain(cx, doc, "metrics", MetricsTable(), &r);
-  s.outputs = ReadPlain(cx, doc, "outputs", OutputsTable(), &r);
+  s.plant = ReadTyped(cx, doc, "plant", schema.plants, "slider", &r);
+  s.workpiece = ReadTyped(cx, doc, "workpiece", schema.workpieces, "spring_plate", &r);
+  s.physics = FromValues<PhysicsParams>(ReadPlain(cx, doc, "physics", schema.physics.table, &r));
+  s.control = FromValues<ControlParams>(
+      ReadPlain(cx, doc, "control", schema.control.table, &r, {"controller"}));
+  const SectionContext sx{s.period_s(), s.timestep_s()};
+  s.controller = ReadController(cx, schema, Member(doc, "control"), sx, &r["control"]);
+  s.task = FromValues<TaskParams>(ReadPlain(cx, doc, "task", schema.task.table, &r));
+  s.sensor = ReadRegistered(cx, doc, "sensor", schema.sensor, &r);
+  s.metrics = ReadRegistered(cx, doc, "metrics", schema.metrics, &r);
+  s.outputs = ReadRegistered(cx, doc, "outputs", schema.outputs, &r);
 
   // Cross-field rules.
   const double T = s.period_s(), dt = s.timestep_s();
   if (ExactRatio(T, dt) == 0)
     cx.Fail("/physics/timestep_s", Number(dt) + " does not divide the control period " + Number(T) +
                                        " into a whole number of substeps");
-  const double duration = s.task.Num("duration_s");
+  const double duration = s.task.duration_s;
   if (ExactRatio(duration, T) == 0)
     cx.Fail("/task/duration_s",
             Number(duration) + " is not a whole number of control periods (" + Number(T) + " s)");
-  if (s.task.Num("tracking_start_s") > duration)
+  if (s.task.tracking_start_s > duration)
     cx.Fail("/task/tracking_start_s",
-            Number(s.task.Num("tracking_start_s")) +
+            Number(s.task.tracking_start_s) +
                 " is after the end of the run (duration_s = " + Number(duration) + ")");
-  if (s.workpiece.type == "spring_plate") {
-    const ParamValues& w = s.workpiece.values;
-    if (w.Num("stiffness_amplitude_N_per_m") >= w.Num("stiffness_N_per_m"))
-      cx.Fail("/workpiece/stiffness_amplitude_N_per_m",
-              Number(w.Num("stiffness_amplitude_N_per_m")) + " must be below stiffness_N_per_m (" +
-                  Number(w.Num("stiffness_N_per_m")) + ") so that k_e(t) stays positive");
-    if (w.Num("contact_timeconst_s") < 2.0 * dt)
-      cx.Fail("/workpiece/contact_timeconst_s",
-              Number(w.Num("contact_timeconst_s")) + " is below 2 * timestep_s = " +
-                  Number(2.0 * dt) + " (MuJoCo would silently clamp it)");
-  }
-  if (s.workpiece.type == "tape")
-    for (const char* key : {"contact_timeconst_s", "clamp_timeconst_s"})
-      if (s.workpiece.values.Num(key) < 2.0 * dt)
-        cx.Fail(std::string("/workpiece/") + key,
-                Number(s.workpiece.values.Num(key)) + " is below 2 * timestep_s = " +
-                    Number(2.0 * dt) + " (MuJoCo would silently clamp it)");
+  const bool paired =
+      std::find(schema.pairs.begin(), schema.pairs.end(),
+                std::make_pair(s.plant.type, s.workpiece.type)) != schema.pairs.end();
+  if (!paired)
+    cx.Fail("/workpiece/type", "plant \"" + s.plant.type + "\" cannot press on workpiece \"" +
+                                   s.workpiece.type + "\"");
+  CheckSection(cx, *FindType(schema.plants, s.plant.type), s.plant.config, sx, "/plant");
+  CheckSection(cx, *FindType(schema.workpieces, s.workpiece.type), s.workpiece.config, sx,
+               "/workpiece");
   return s;
 }
 
@@ -399,7 +409,8 @@ std::string CheckHeader(const Context& cx, const json& doc) {
 
 }  // namespace
 
-std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& source,
+std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const json& doc,
+                                       const std::string& source,
                                        const std::vector<Override>& overrides,
                                        const std::vector<std::string>& only) {
   Context cx(source, overrides);
@@ -449,15 +460,15 @@ std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& sourc
       continue;
     for (const Override& o : overrides) ApplyOverride(cx, d, o);
     // Overrides may touch the header too (/name, /seed, a key that does not exist): check again.
-    out.push_back(Validate(cx, d, CheckHeader(cx, d) + suffix));
+    out.push_back(Validate(cx, schema, d, CheckHeader(cx, d) + suffix));
   }
   return out;
 }
 
-std::vector<Scenario> LoadScenarioFile(const std::string& path,
+std::vector<Scenario> LoadScenarioFile(const ScenarioSchema& schema, const std::string& path,
                                        const std::vector<Override>& overrides,
                                        const std::vector<std::string>& only) {
-  return LoadScenarioJson(LoadStrictJsonFile(path), path, overrides, only);
+  return LoadScenarioJson(schema, LoadStrictJsonFile(path), path, overrides, only);
 }
 
 }  // namespace fb

@@ -2,27 +2,43 @@
 // from the file or from the declared default, and echoed as scenario.resolved.json.
 #pragma once
 
+#include <any>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "core/params.h"
+#include "scenario/schema.h"
+#include "scenario/sections.h"
 
 namespace fb {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 1;  // of scenario files
 
-struct TypedSection {
-  std::string type;
-  ParamValues values;
+// A section whose struct is declared above the scenario layer (a plant, a workpiece, the
+// sensor, ...): its type name and the typed struct, which As<T>() gives back.
+struct Section {
+  std::string type;  // the "type" key; "" for sections without one
+  std::any config;
+
+  template <class T>
+  const T& As() const {
+    const T* p = std::any_cast<T>(&config);
+    if (!p) throw std::logic_error("section \"" + type + "\" read as the wrong struct");
+    return *p;
+  }
+  template <class T>
+  T& As() {
+    T* p = std::any_cast<T>(&config);
+    if (!p) throw std::logic_error("section \"" + type + "\" read as the wrong struct");
+    return *p;
+  }
 };
 
-struct ControllerSection {
-  std::string type;    // registry name
+struct ControllerSection : Section {
   std::string preset;  // "" when none
   std::string mode;    // the value of its "mode" parameter; "" when it has none (HI, AHI)
-  ParamValues values;
 };
 
 struct Scenario {
@@ -30,19 +46,19 @@ struct Scenario {
   std::string description;
   std::string source;  // the file it came from
   std::uint64_t seed = 1;
-  TypedSection plant;
-  TypedSection workpiece;
-  ParamValues physics;
-  ParamValues control;  // period_s
+  Section plant;
+  Section workpiece;
+  PhysicsParams physics;
+  ControlParams control;
   ControllerSection controller;
-  ParamValues task;
-  ParamValues sensor;
-  ParamValues metrics;
-  ParamValues outputs;
+  TaskParams task;
+  Section sensor;
+  Section metrics;
+  Section outputs;
   nlohmann::ordered_json resolved;  // the echo: every section, every default filled
 
-  double period_s() const { return control.Num("period_s"); }
-  double timestep_s() const { return physics.Num("timestep_s"); }
+  double period_s() const { return control.period_s; }
+  double timestep_s() const { return physics.timestep_s; }
 };
 
 // One override from the command line: --set /json/pointer=VALUE. VALUE is parsed as JSON when
@@ -57,12 +73,13 @@ Override ParseOverride(const std::string& text);  // throws InputError
 // applied to each variant before validation. Throws InputError naming the file and JSON path.
 // only: shell-style patterns (fnmatch) on run names; when non-empty, only the matching runs
 // are validated and returned.
-std::vector<Scenario> LoadScenarioFile(const std::string& path,
+std::vector<Scenario> LoadScenarioFile(const ScenarioSchema& schema, const std::string& path,
                                        const std::vector<Override>& overrides = {},
                                        const std::vector<std::string>& only = {});
 
 // Validates an already parsed document (the same rules; used by tests and the loader).
-std::vector<Scenario> LoadScenarioJson(const nlohmann::json& doc, const std::string& source,
+std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const nlohmann::json& doc,
+                                       const std::string& source,
                                        const std::vector<Override>& overrides = {},
                                        const std::vector<std::string>& only = {});
 

@@ -4,26 +4,6 @@
 
 namespace fb {
 
-ParamTable SensorParamTable() {
-  return {
-      NumberParam("bias_N", 0.0, -1e3, 1e3, "constant offset added to the force [N]"),
-      NonNegativeParam("noise_std_N", 0.0, "standard deviation of Gaussian noise [N]"),
-      NonNegativeParam("resolution_N", 0.0, "ADC quantisation step [N]; 0 = off"),
-      NonNegativeParam("cutoff_Hz", 0.0, "first-order low-pass corner frequency [Hz]; 0 = off"),
-      IntegerParam("delay_ticks", 0, 0, 10000, "transport delay in whole control ticks"),
-  };
-}
-
-SensorParams SensorParamsFrom(const ParamValues& v) {
-  SensorParams p;
-  p.bias_N = v.Num("bias_N");
-  p.noise_std_N = v.Num("noise_std_N");
-  p.resolution_N = v.Num("resolution_N");
-  p.cutoff_Hz = v.Num("cutoff_Hz");
-  p.delay_ticks = v.Int("delay_ticks");
-  return p;
-}
-
 SensorModel::SensorModel(const SensorParams& p, double period_s, std::uint64_t seed)
     : p_(p),
       lp_gain_(p.cutoff_Hz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * p.cutoff_Hz * period_s) : 1.0),

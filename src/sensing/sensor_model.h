@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/params.h"
+#include "core/config.h"
 #include "core/rng.h"
 
 namespace fb {
@@ -17,10 +17,16 @@ struct SensorParams {
   double resolution_N = 0.0;  // ADC step [N]; 0 = no quantisation
   double cutoff_Hz = 0.0;     // first-order low-pass corner [Hz]; 0 = no filter
   int delay_ticks = 0;        // transport delay in control ticks
-};
 
-ParamTable SensorParamTable();
-SensorParams SensorParamsFrom(const ParamValues& v);
+  template <class V>
+  void Visit(V& v) {
+    v(bias_N, Number("bias_N", -1e3, 1e3, "constant offset added to the force [N]"));
+    v(noise_std_N, NonNegative("noise_std_N", "standard deviation of Gaussian noise [N]"));
+    v(resolution_N, NonNegative("resolution_N", "ADC quantisation step [N]; 0 = off"));
+    v(cutoff_Hz, NonNegative("cutoff_Hz", "first-order low-pass corner frequency [Hz]; 0 = off"));
+    v(delay_ticks, Integer("delay_ticks", 0, 10000, "transport delay in whole control ticks"));
+  }
+};
 
 class SensorModel {
  public:

@@ -1,0 +1,37 @@
+// What the scenario loader validates against, registered from above (STYLE.md: the scenario
+// layer depends on core only). The runner assembles the schema of the shipped controllers,
+// plants and workpieces (runner/schema.h).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/section.h"
+#include "scenario/sections.h"
+
+namespace fb {
+
+struct ScenarioSchema {
+  std::vector<SectionType> plants;
+  std::vector<SectionType> workpieces;
+  std::vector<SectionType> controllers;
+  // The (plant, workpiece) types that can be combined.
+  std::vector<std::pair<std::string, std::string>> pairs;
+  SectionType sensor, metrics, outputs;
+  std::vector<Preset> presets;
+
+  // The scenario layer's own sections.
+  SectionType physics = SectionOf<PhysicsParams>("", "");
+  SectionType control = SectionOf<ControlParams>("", "");
+  SectionType task = SectionOf<TaskParams>("", "");
+
+  // The preset for (name, controller, mode), or nullptr.
+  const Preset* FindPreset(const std::string& name, const std::string& controller,
+                           const std::string& mode) const;
+};
+
+// The entry called name, or nullptr.
+const SectionType* FindType(const std::vector<SectionType>& types, const std::string& name);
+
+}  // namespace fb
