@@ -18,6 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
 
 # Off-screen rendering is optional: without OSMesa forcebench builds and runs, and --frames
 # explains why it cannot render.
@@ -56,8 +57,10 @@ function(fb_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
   add_library(fb_${name} STATIC ${srcs})
-  target_include_directories(fb_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src
-                                               ${CMAKE_BINARY_DIR}/generated)
+  target_include_directories(
+    fb_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+                      $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/forcebench>)
   target_compile_options(fb_${name} PRIVATE ${FB_WARNINGS})
   target_link_libraries(fb_${name} PUBLIC ${ARG_DEPS})
 endfunction()
@@ -68,11 +71,12 @@ add_dependencies(fb_core fb_git_revision)
 fb_module(control DEPS fb_core Eigen3::Eigen)
 fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)
-fb_module(scenario DEPS fb_core fb_control fb_sensing nlohmann_json::nlohmann_json)
+fb_module(scenario DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
 fb_module(record DEPS fb_core fb_metrics nlohmann_json::nlohmann_json Threads::Threads)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
-target_compile_definitions(fb_plant PUBLIC FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
+                                           FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
 if(FB_HAVE_RENDER)
   file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/record/render/*.cc)
@@ -85,10 +89,39 @@ else()
   target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=0)
 endif()
 
+# The library as one target: forcebench::forcebench (in the build tree, fb_library).
+add_library(fb_library INTERFACE)
+target_link_libraries(fb_library INTERFACE fb_runner)
+set_target_properties(fb_library PROPERTIES EXPORT_NAME forcebench)
+add_library(forcebench::forcebench ALIAS fb_library)
+
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
 add_executable(forcebench ${cli_srcs})
-target_link_libraries(forcebench PRIVATE fb_runner CLI11::CLI11)
+target_link_libraries(forcebench PRIVATE fb_library CLI11::CLI11)
 target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
+
+# cmake --install: the CLI, the static libraries with their headers, the models, and a CMake
+# package (find_package(forcebench) -> forcebench::forcebench).
+install(TARGETS forcebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb_record fb_runner
+                fb_library
+        EXPORT forcebenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
+        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+install(FILES ${CMAKE_BINARY_DIR}/generated/core/build_info.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench/core)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/models)
+install(EXPORT forcebenchTargets NAMESPACE forcebench::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(scripts/forcebenchConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/forcebenchConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/forcebenchConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/forcebenchConfig.cmake
+              ${CMAKE_BINARY_DIR}/forcebenchConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
 
 if(FB_BUILD_TESTS)
   enable_testing()

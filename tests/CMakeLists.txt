@@ -6,7 +6,8 @@ file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
-                         ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc)
+                         ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc
+                         ${CMAKE_CURRENT_SOURCE_DIR}/support/mujoco_test.cc)
   target_link_libraries(${name} PRIVATE fb_runner GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${FB_WARNINGS})
@@ -23,3 +24,10 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
                    -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 endif()
+
+# The installed package: a program outside the tree builds against find_package(forcebench),
+# runs a scenario through the public header and agrees with the installed CLI.
+add_test(NAME install_and_use
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_and_use PROPERTIES TIMEOUT 600)

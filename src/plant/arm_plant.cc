@@ -20,13 +20,8 @@ constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
 mjModel* BuildModel(const Scenario& s, const ArmWorkpiece& wp) {
-  const std::string file = s.plant.values.Choice("model");
-  const std::string path = ModelsDir() + "/" + file;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return LoadModelFromString(MergeFragment(ss.str(), wp.Fragment()), file);
+  const std::string file = s.plant.As<ArmParams>().model;
+  return LoadModelFromString(MergeFragment(ReadModelFile(file), wp.Fragment()), file);
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
@@ -121,10 +116,10 @@ std::string Num(double v) { return NumberText(v, 4); }
 }  // namespace
 
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
-    : MujocoPlant(BuildModel(s, *workpiece), s.plant.values.Choice("model"), s.period_s(),
-                  s.timestep_s(), IntegratorFromName(s.physics.Choice("integrator"))),
+    : MujocoPlant(BuildModel(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
+                  s.timestep_s(), IntegratorFromName(s.physics.integrator)),
       workpiece_(std::move(workpiece)) {
-  const ParamValues& p = s.plant.values;
+  const ArmParams& p = s.plant.As<ArmParams>();
   const std::string& name = model_name();
   mjModel* mm = m();
   int jnt[2];
@@ -142,24 +137,24 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   roller_geom_ = RequireId(mm, mjOBJ_GEOM, "roller", name);
 
   // Masses (true), then the workpiece's own parameters, then the model constants.
-  SetBodyMass(mm, link1, p.Num("link1_mass_kg"));
-  SetBodyMass(mm, link2, p.Num("link2_mass_kg"));
-  SetSubtreeMass(mm, flange, p.Num("tool_mass_kg"));
+  SetBodyMass(mm, link1, p.link1_mass_kg);
+  SetBodyMass(mm, link2, p.link2_mass_kg);
+  SetSubtreeMass(mm, flange, p.tool_mass_kg);
   workpiece_->Bind(mm, name);
   mj_setConst(mm, d());
 
   const ArmGeometry g = GeometryFrom(mm, name, jnt, link1, link2, roller, roller_geom_);
-  kin_ = ArmKinematics(g, {p.Num("elbow_margin_rad"), p.Num("max_tool_tilt_rad")});
+  kin_ = ArmKinematics(g, {p.elbow_margin_rad, p.max_tool_tilt_rad});
   true_dyn_ = ArmDynamics(g, BodiesFrom(mm, link1, link2, flange, 1.0, 1.0, 1.0));
-  est_dyn_ = ArmDynamics(g, BodiesFrom(mm, link1, link2, flange,
-                                       p.Num("link1_estimated_mass_kg") / p.Num("link1_mass_kg"),
-                                       p.Num("link2_estimated_mass_kg") / p.Num("link2_mass_kg"),
-                                       p.Num("tool_estimated_mass_kg") / p.Num("tool_mass_kg")));
+  est_dyn_ = ArmDynamics(
+      g, BodiesFrom(mm, link1, link2, flange, p.link1_estimated_mass_kg / p.link1_mass_kg,
+                    p.link2_estimated_mass_kg / p.link2_mass_kg,
+                    p.tool_estimated_mass_kg / p.tool_mass_kg));
 
-  start_x_m_ = s.task.Num("path_start_x_m");
+  start_x_m_ = s.task.path_start_x_m;
   double lo = 0.0, surface = 0.0;
-  workpiece_->SurfaceBand(start_x_m_, s.task.Num("force_N"), &lo, &surface);
-  initial_z_m_ = surface + s.task.Num("initial_gap_m");
+  workpiece_->SurfaceBand(start_x_m_, s.task.force_N, &lo, &surface);
+  initial_z_m_ = surface + s.task.initial_gap_m;
   CheckReach(s);
 
   // Servo gains and the joint friction, at the pose that presses on the start of the path.
@@ -167,8 +162,8 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   double M[2][2], J[2][2];
   est_dyn_.MassMatrix(nominal.q, M);
   kin_.Jacobian(nominal.q, J);
-  const double w = 2.0 * M_PI * p.Num("servo_frequency_Hz"), zeta = p.Num("servo_damping_ratio");
-  const bool full = p.Choice("servo_gains") == "inertia_matrix";
+  const double w = 2.0 * M_PI * p.servo_frequency_Hz, zeta = p.servo_damping_ratio;
+  const bool full = p.servo_gains == "inertia_matrix";
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
       const double mij = (full || i == j) ? M[i][j] : 0.0;
@@ -176,8 +171,8 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
       servo_.kd[i][j] = 2.0 * zeta * w * mij;
     }
     const double r = std::hypot(J[0][i], J[1][i]);
-    mm->dof_damping[dof_[i]] = p.Num("viscous_friction_N_s_per_m") * r * r;
-    mm->dof_frictionloss[dof_[i]] = p.Num("coulomb_friction_N") * r;
+    mm->dof_damping[dof_[i]] = p.viscous_friction_N_s_per_m * r * r;
+    mm->dof_frictionloss[dof_[i]] = p.coulomb_friction_N * r;
   }
 
   std::vector<int> surface_geoms;
@@ -198,12 +193,11 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
 }
 
 void ArmPlant::CheckReach(const Scenario& s) const {
-  const ParamValues& t = s.task;
-  const double f = t.Num("force_N"), gap = t.Num("initial_gap_m");
-  const double margin = s.plant.values.Num("reach_margin_m");
+  const TaskParams& t = s.task;
+  const double f = t.force_N, gap = t.initial_gap_m;
+  const double margin = s.plant.As<ArmParams>().reach_margin_m;
   const double x0 = start_x_m_;
-  const double travel =
-      t.Num("path_speed_m_per_s") * std::max(0.0, t.Num("duration_s") - t.Num("tracking_start_s"));
+  const double travel = t.PathTravel_m();
   // At x the roller works between the surface's expected deflection and the approach height,
   // plus the margin; "flat" evaluates the surface at the start of the path instead of at x.
   auto violation = [&](double x, bool flat, double* lo, double* hi) {

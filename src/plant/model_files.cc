@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,19 +11,38 @@
 #include "plant/mujoco_guard.h"
 
 namespace fb {
+namespace {
+
+constexpr const char* kInstalledModels = "share/forcebench/models";
+
+}  // namespace
 
 std::string ModelsDir() {
   const char* env = std::getenv("FORCEBENCH_MODELS");
-  return env && *env ? std::string(env) : std::string(FB_MODELS_DIR);
+  if (env && *env) return env;
+  // An installed forcebench: <prefix>/bin/forcebench next to <prefix>/share/forcebench/models.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path beside = exe.parent_path().parent_path() / kInstalledModels;
+    if (std::filesystem::is_directory(beside, ec)) return beside.string();
+  }
+  if (std::filesystem::is_directory(FB_INSTALL_PREFIX "/" + std::string(kInstalledModels), ec))
+    return FB_INSTALL_PREFIX "/" + std::string(kInstalledModels);
+  return FB_MODELS_DIR;
 }
 
-mjModel* LoadModelFile(const std::string& file) {
+std::string ReadModelFile(const std::string& file) {
   const std::string path = ModelsDir() + "/" + file;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return LoadModelFromString(ss.str(), file);
+  return ss.str();
+}
+
+mjModel* LoadModelFile(const std::string& file) {
+  return LoadModelFromString(ReadModelFile(file), file);
 }
 
 std::string MjcfNumber(double v) {

@@ -7,8 +7,12 @@
 
 namespace fb {
 
-// The models folder: $FORCEBENCH_MODELS if set, else the source tree's models/.
+// The models folder: $FORCEBENCH_MODELS if set; else <prefix>/share/forcebench/models of the
+// installation the running program belongs to (found from its own path, then from the install
+// prefix it was built for); else the source tree's models/.
 std::string ModelsDir();
+// The text of models/<file>; throws InputError naming the path.
+std::string ReadModelFile(const std::string& file);
 
 // Loads models/<file>; throws InputError naming the path and MuJoCo's message.
 mjModel* LoadModelFile(const std::string& file);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "support/mujoco_test.h"
 #include "support/test_support.h"
 
 namespace fb::test {
@@ -17,7 +18,10 @@ std::map<std::string, RunResult> RunAll(const std::vector<Scenario>& scenarios) 
   std::map<std::string, RunResult> out;
   RunOptions opt;
   opt.write = false;
-  for (const Scenario& s : scenarios) out[s.name] = RunScenario(s, opt);
+  for (const Scenario& s : scenarios) {
+    out[s.name] = RunScenario(s, opt);
+    ExpectNoWarnings(out[s.name]);
+  }
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runner/run.h"
+#include "runner/schema.h"
 #include "scenario/scenario.h"
 
 namespace fb::test {
@@ -15,7 +16,8 @@ namespace fb::test {
 std::vector<Scenario> Load(const std::string& path, const std::vector<std::string>& sets = {},
                            const std::vector<std::string>& only = {});
 
-// Runs every scenario in memory (write = false); keyed by run name.
+// Runs every scenario in memory (write = false); keyed by run name. Each run's MuJoCo
+// warnings fail the calling test (ExpectNoWarnings).
 std::map<std::string, RunResult> RunAll(const std::vector<Scenario>& scenarios);
 
 // A number inside metrics.json by JSON pointer, e.g. "/force_true/contact/overshoot_pct".
