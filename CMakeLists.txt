@@ -67,7 +67,8 @@ fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)
 fb_module(scenario DEPS fb_core fb_control fb_sensing nlohmann_json::nlohmann_json)
 fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
-fb_module(record DEPS fb_core fb_metrics nlohmann_json::nlohmann_json Threads::Threads)
+# record renders through the MuJoCo error guard of plant/mujoco_guard.h.
+fb_module(record DEPS fb_core fb_metrics fb_plant nlohmann_json::nlohmann_json Threads::Threads)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
 target_compile_definitions(fb_plant PUBLIC FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <thread>
 
 #include "core/errors.h"
 
@@ -60,6 +62,72 @@ TEST(MujocoGuard, BadModelIsAnInputErrorWithMujocosMessage) {
     EXPECT_NE(what.find("bad.xml: MuJoCo rejected the model"), std::string::npos) << what;
     EXPECT_NE(what.find("nonsense"), std::string::npos) << what;
   }
+}
+
+// Every call that can raise goes through the same guard: errors of set-up calls are exceptions
+// with MuJoCo's message.
+TEST(MujocoGuard, ErrorsInSetupCallsAreMujocoErrors) {
+  mjModel* m = LoadModelFromString(kBall, "ball.xml");
+  m->nstack = 10;  // too small for mj_setConst's scratch space
+  mjData* d = MakeData(m, "ball.xml");
+  try {
+    SetConst(m, d, "ball.xml");
+    FAIL() << "expected a MujocoError";
+  } catch (const MujocoError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ball.xml: mj_setConst: MuJoCo error: "), std::string::npos) << what;
+    EXPECT_NE(what.find("Stack overflow"), std::string::npos) << what;
+  }
+  mj_deleteData(d);
+  m->nstack = -1000000;  // an allocation MuJoCo cannot make
+  try {
+    MakeData(m, "ball.xml");
+    FAIL() << "expected a MujocoError";
+  } catch (const MujocoError& e) {
+    EXPECT_NE(std::string(e.what()).find("ball.xml: mj_makeData: MuJoCo error: Could not allocate"),
+              std::string::npos)
+        << e.what();
+  }
+  mj_deleteModel(m);
+}
+
+// The handlers are installed once and stay: nothing swaps them, guarded calls nest, and an
+// error on one thread comes back on that thread while another keeps stepping.
+TEST(MujocoGuard, ErrorsComeBackOnTheThreadThatRaisedThem) {
+  InstallMujocoHandlers();
+  void (*const error_handler)(const char*) = mju_user_error;
+  void (*const warning_handler)(const char*) = mju_user_warning;
+  ASSERT_NE(error_handler, nullptr);
+  std::string inner_error;
+  bool inner_ok = true;
+  const bool outer_ok = TryMujoco(
+      [&inner_ok, &inner_error] { inner_ok = TryMujoco([] { mju_error("inner"); }, &inner_error); },
+      nullptr);
+  EXPECT_TRUE(outer_ok);
+  EXPECT_FALSE(inner_ok);
+  EXPECT_EQ(inner_error, "inner");
+
+  std::string thread_error;
+  std::thread failing([&thread_error] {
+    mjModel* m = LoadModelFromString(kBall, "ball.xml");
+    m->nstack = 10;
+    mjData* d = MakeData(m, "ball.xml");
+    for (int i = 0; i < 200 && thread_error.empty(); ++i) GuardedStep(m, d, &thread_error);
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  });
+  mjModel* m = LoadModelFromString(kBall, "ball.xml");
+  mjData* d = MakeData(m, "ball.xml");
+  std::string err;
+  bool all_ok = true;
+  for (int i = 0; i < 2000; ++i) all_ok = GuardedStep(m, d, &err) && all_ok;
+  failing.join();
+  EXPECT_TRUE(all_ok) << err;
+  EXPECT_NE(thread_error.find("Stack overflow"), std::string::npos) << thread_error;
+  EXPECT_EQ(mju_user_error, error_handler);
+  EXPECT_EQ(mju_user_warning, warning_handler);
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 }  // namespace

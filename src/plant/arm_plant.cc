@@ -146,7 +146,7 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   SetBodyMass(mm, link2, p.Num("link2_mass_kg"));
   SetSubtreeMass(mm, flange, p.Num("tool_mass_kg"));
   workpiece_->Bind(mm, name);
-  mj_setConst(mm, d());
+  SetConst(mm, d(), name);
 
   const ArmGeometry g = GeometryFrom(mm, name, jnt, link1, link2, roller, roller_geom_);
   kin_ = ArmKinematics(g, {p.Num("elbow_margin_rad"), p.Num("max_tool_tilt_rad")});
@@ -246,7 +246,7 @@ void ArmPlant::CheckReach(const Scenario& s) const {
 JointAngles ArmPlant::Joints() const { return {d()->qpos[qpos_[0]], d()->qpos[qpos_[1]]}; }
 
 void ArmPlant::Reset() {
-  mj_resetData(m(), d());
+  ResetData(m(), d(), model_name());
   workpiece_->ResetState(m(), d());
   const IkSolution sol = kin_.Solve(start_x_m_, initial_z_m_);
   d()->qpos[qpos_[0]] = sol.q.q1;

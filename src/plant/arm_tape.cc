@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/text.h"
+#include "plant/mujoco_guard.h"
 #include "plant/mujoco_plant.h"
 
 namespace fb {
@@ -67,9 +68,13 @@ void TapeWorkpiece::Bind(mjModel* m, const std::string& model_name) {
                            Num(path_hi_m_) + why);
 
   // The rest surface, from the rest pose in a scratch mjData of this model.
-  mjData* d = mj_makeData(m);
+  mjData* d = MakeData(m, model_name);
   ApplyTapeRestPose(m, d, rest_, model_name);
-  mj_kinematics(m, d);
+  std::string err;
+  if (!TryMujoco([m, d] { mj_kinematics(m, d); }, &err)) {
+    mj_deleteData(d);
+    throw MujocoError(model_name + ": mj_kinematics: MuJoCo error: " + err);
+  }
   const int n = static_cast<int>(std::ceil(params_.length_m / kRestSample_m));
   rest_x0_m_ = params_.clamp_x_m;
   rest_dx_m_ = params_.length_m / n;

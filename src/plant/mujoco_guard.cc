@@ -2,11 +2,10 @@
 
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <mutex>
-
-#include "core/errors.h"
 
 namespace fb {
 namespace {
@@ -27,22 +26,6 @@ extern "C" void WarningHandler(const char* msg) {
   if (g_warnings.size() < 1000) g_warnings.emplace_back(msg);
 }
 
-// The guarded region holds no object with a destructor, so longjmp out of it is well defined.
-template <void (*F)(const mjModel*, mjData*)>
-bool Guarded(const mjModel* m, mjData* d, std::string* error) {
-  std::jmp_buf here;
-  std::jmp_buf* outer = g_jump;
-  g_jump = &here;
-  if (setjmp(here) != 0) {
-    g_jump = outer;
-    if (error) *error = g_error;
-    return false;
-  }
-  F(m, d);
-  g_jump = outer;
-  return true;
-}
-
 const int kDivergenceWarnings[] = {mjWARN_INERTIA, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL,
                                    mjWARN_BADQPOS, mjWARN_BADQVEL,     mjWARN_BADQACC,
                                    mjWARN_BADCTRL};
@@ -60,12 +43,49 @@ void InstallMujocoHandlers() {
   });
 }
 
+namespace detail {
+
+// The guarded region holds no object with a destructor (fn is a trampoline into a callable
+// that only calls MuJoCo), so longjmp out of it is well defined. Guards nest: an inner one
+// restores the outer jump target when it returns either way.
+bool RunGuarded(void (*fn)(void*), void* arg, std::string* error) {
+  InstallMujocoHandlers();
+  std::jmp_buf here;
+  std::jmp_buf* outer = g_jump;
+  g_jump = &here;
+  if (setjmp(here) != 0) {
+    g_jump = outer;
+    if (error) *error = g_error;
+    return false;
+  }
+  fn(arg);
+  g_jump = outer;
+  return true;
+}
+
+}  // namespace detail
+
 bool GuardedStep(const mjModel* m, mjData* d, std::string* error) {
-  return Guarded<mj_step>(m, d, error);
+  return TryMujoco([m, d] { mj_step(m, d); }, error);
 }
 
 bool GuardedForward(const mjModel* m, mjData* d, std::string* error) {
-  return Guarded<mj_forward>(m, d, error);
+  return TryMujoco([m, d] { mj_forward(m, d); }, error);
+}
+
+mjData* MakeData(const mjModel* m, const std::string& model_name) {
+  mjData* d = nullptr;
+  CallMujoco(model_name + ": mj_makeData", [m, &d] { d = mj_makeData(m); });
+  if (!d) throw MujocoError(model_name + ": mj_makeData: MuJoCo could not allocate the data");
+  return d;
+}
+
+void SetConst(mjModel* m, mjData* d, const std::string& model_name) {
+  CallMujoco(model_name + ": mj_setConst", [m, d] { mj_setConst(m, d); });
+}
+
+void ResetData(const mjModel* m, mjData* d, const std::string& model_name) {
+  CallMujoco(model_name + ": mj_resetData", [m, d] { mj_resetData(m, d); });
 }
 
 std::vector<std::string> TakeMujocoWarnings() {
@@ -87,19 +107,28 @@ std::string FirstDivergenceWarning(const mjData* d) {
 }
 
 mjModel* LoadModelFromString(const std::string& xml, const std::string& name) {
-  InstallMujocoHandlers();
   // mjVFS is about 2 MB in 2.2.2: keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
+  mjVFS* v = vfs.get();
+  const char* file = name.c_str();
+  const int size = static_cast<int>(xml.size());
+  int staged = -1;
+  CallMujoco(name + ": staging the model", [v, file, size, &staged] {
+    mj_defaultVFS(v);
+    staged = mj_makeEmptyFileVFS(v, file, size);
+  });
+  if (staged != 0) {
+    mj_deleteVFS(v);
     throw InputError(name + ": cannot stage the model for MuJoCo");
   }
-  const int idx = mj_findFileVFS(vfs.get(), name.c_str());
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  std::memcpy(v->filedata[mj_findFileVFS(v, file)], xml.data(), xml.size());
   char err[1000] = "";
-  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
+  mjModel* m = nullptr;
+  std::string raised;
+  const bool ok =
+      TryMujoco([v, file, &err, &m] { m = mj_loadXML(file, v, err, sizeof(err)); }, &raised);
+  mj_deleteVFS(v);
+  if (!ok) throw MujocoError(name + ": mj_loadXML: MuJoCo error: " + raised);
   if (!m) throw InputError(name + ": MuJoCo rejected the model: " + err);
   return m;
 }

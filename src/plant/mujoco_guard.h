@@ -1,23 +1,68 @@
 // MuJoCo 2.2.2's process-wide error and warning handlers, replaced once (the default error
-// handler waits on stdin and exits). Errors longjmp back to the guarded call and become an
-// exception or a value; warnings are counted and kept for the run log.
+// handler waits on stdin and exits) and never swapped afterwards. An error longjmps back to
+// the guarded call that raised it, on the thread that made the call, and becomes an exception
+// or a value there; warnings are kept per thread for the run log.
+//
+// Threads: the handlers are installed (std::call_once) by the first guarded call or by
+// InstallMujocoHandlers(), and every MuJoCo call that can raise an error goes through the
+// guard, so no call ever meets the default handler. MuJoCo's compiler reports its own errors
+// through thread-local handlers of its own and leaves the global ones alone.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
+
+#include "core/errors.h"
 
 namespace fb {
 
-// Installs forcebench's handlers (idempotent).
+// An error MuJoCo raised (mju_error) in a guarded call: "<what>: MuJoCo error: <message>".
+class MujocoError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// Installs forcebench's handlers (idempotent, thread-safe).
 void InstallMujocoHandlers();
 
-// mj_step under the error guard. Returns false and sets *error when MuJoCo raised an error.
+namespace detail {
+// Runs fn(arg) with errors caught; false and *error (when not null) set after an error.
+bool RunGuarded(void (*fn)(void*), void* arg, std::string* error);
+}  // namespace detail
+
+// Runs f() under the error guard: false (and *error set) when MuJoCo raised an error inside.
+// f must only call MuJoCo's C API and store plain results: an error longjmps out of it, so no
+// object with a destructor may live in its body (a lambda capturing by reference is fine).
+template <class F>
+bool TryMujoco(F&& f, std::string* error) {
+  using Fn = std::remove_reference_t<F>;
+  return detail::RunGuarded([](void* p) { (*static_cast<Fn*>(p))(); },
+                            const_cast<void*>(static_cast<const void*>(std::addressof(f))), error);
+}
+
+// As TryMujoco, but an error throws MujocoError naming what was being done.
+template <class F>
+void CallMujoco(const std::string& what, F&& f) {
+  std::string error;
+  if (!TryMujoco(std::forward<F>(f), &error)) throw MujocoError(what + ": MuJoCo error: " + error);
+}
+
+// mj_step / mj_forward under the error guard. Return false and set *error on a MuJoCo error.
 bool GuardedStep(const mjModel* m, mjData* d, std::string* error);
 bool GuardedForward(const mjModel* m, mjData* d, std::string* error);
 
-// Warnings MuJoCo printed through mju_user_warning since the last call (moved out).
+// Guarded allocation and set-up calls; a MuJoCo error throws MujocoError naming model_name.
+mjData* MakeData(const mjModel* m, const std::string& model_name);
+void SetConst(mjModel* m, mjData* d, const std::string& model_name);
+void ResetData(const mjModel* m, mjData* d, const std::string& model_name);
+
+// Warnings MuJoCo reported through mju_user_warning on this thread since the last call (moved
+// out). Each thread has its own list, so a run sees only the warnings of its own calls.
 std::vector<std::string> TakeMujocoWarnings();
 
 // Sum of the counters that mean the state was bad and MuJoCo reset or zeroed it
@@ -27,7 +72,8 @@ int DivergenceWarningCount(const mjData* d);
 std::string FirstDivergenceWarning(const mjData* d);
 
 // Loads MJCF from a string (as if it were the file `name`); throws InputError with MuJoCo's
-// message on failure.
+// message on failure. Thread-safe: the text goes through a private VFS, and MuJoCo serialises
+// its parser internally.
 mjModel* LoadModelFromString(const std::string& xml, const std::string& name);
 
 }  // namespace fb

@@ -59,7 +59,7 @@ MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s, do
   n_sub_ = static_cast<int>(ExactRatio(period_s, m->opt.timestep));
   if (n_sub_ <= 0)
     throw InputError(model_name_ + ": the control period is not a whole number of timesteps");
-  d_.reset(mj_makeData(m));
+  d_.reset(MakeData(m, model_name_));
 }
 
 void MujocoPlant::SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms) {

@@ -46,7 +46,7 @@ SliderPlant::SliderPlant(const Scenario& s)
   mm->pair_solref[mjNREF * pair + 0] = w.Num("contact_timeconst_s");
   mm->pair_solimp[mjNIMP * pair + 0] = w.Num("contact_impedance");
   mm->pair_solimp[mjNIMP * pair + 1] = w.Num("contact_impedance");
-  mj_setConst(mm, d());
+  SetConst(mm, d(), name);
   plate_weight_N_ = mm->body_subtreemass[plate_body] * (-mm->opt.gravity[2]);
   initial_gap_m_ = s.task.Num("initial_gap_m");
 
@@ -62,7 +62,7 @@ SliderPlant::SliderPlant(const Scenario& s)
 }
 
 void SliderPlant::Reset() {
-  mj_resetData(m(), d());
+  ResetData(m(), d(), model_name());
   d()->qpos[tool_qpos_] = initial_gap_m_;
   last_servo_force_N_ = 0.0;
   z_from_ = z_to_ = initial_gap_m_;

@@ -84,6 +84,10 @@ struct Roller {
   double radius_m = 0.02;
 };
 
+void Kinematics(const mjModel* m, mjData* d) {
+  CallMujoco("tape-probe.xml: mj_kinematics", [m, d] { mj_kinematics(m, d); });
+}
+
 constexpr double kRollerMass_kg = 0.1;
 constexpr double kRollerDamping_N_s_per_m = 10.0;  // about critical on the tape's 512 N/m
 
@@ -110,7 +114,7 @@ Sim MakeSimAsIs(const TapeParams& p, bool gravity, const ProbeOptions& o, const 
   Sim s;
   s.m.reset(
       LoadModelFromString(StandaloneTapeMjcf(BuildTapeFragment(p, tools), so), "tape-probe.xml"));
-  s.d.reset(mj_makeData(s.m.get()));
+  s.d.reset(MakeData(s.m.get(), "tape-probe.xml"));
   s.tape = std::make_unique<TapeBinding>(s.m.get(), p, "tape-probe.xml");
   TakeMujocoWarnings();
   return s;
@@ -162,7 +166,7 @@ double Settle(Sim& s, double a_m, double force_N, const ProbeOptions& o, StaticP
       mj_applyFT(s.m.get(), s.d.get(), f, t, point, body, s.d->qfrc_applied);
       if (!s.Step()) break;
     }
-    mj_kinematics(s.m.get(), s.d.get());
+    Kinematics(s.m.get(), s.d.get());
     mjtNum now[3];
     s.tape->MaterialPoint(s.d.get(), x, now);
     deflection = rest[2] - now[2];
@@ -212,7 +216,7 @@ FrequencyProbeResult ProbeCantileverFrequency(const TapeParams& p, double record
   const int steps = static_cast<int>(std::lround(record_s / o.timestep_s));
   double prev = 0.0, first = -1.0, last = -1.0;
   for (int k = 0; k <= steps && s.warnings.empty(); ++k) {
-    mj_kinematics(s.m.get(), s.d.get());
+    Kinematics(s.m.get(), s.d.get());
     const double z = s.d->site_xpos[3 * tip + 2] - z_rest;
     const double t = k * o.timestep_s;
     if (k > 0 && prev < 0.0 && z >= 0.0) {

@@ -5,43 +5,14 @@
 #include <GL/osmesa.h>
 
 #include <cmath>
-#include <csetjmp>
-#include <cstdio>
 #include <cstring>
 
 #include "core/errors.h"
+#include "plant/mujoco_guard.h"
 #include "record/render/render_internal.h"
 
 namespace fb::render {
 namespace {
-
-// mjr_makeContext reports failures through mju_error, whose default handler exits the process.
-// For that one call the handler is swapped for one that jumps back here (the region holds no
-// object with a destructor, so the longjmp is well defined). Rendering runs on the thread
-// that runs the simulation, and nothing else calls MuJoCo meanwhile.
-thread_local std::jmp_buf* g_jump = nullptr;
-thread_local char g_error[512];
-
-extern "C" void JumpOnError(const char* msg) {
-  std::snprintf(g_error, sizeof(g_error), "%s", msg);
-  if (g_jump) std::longjmp(*g_jump, 1);
-}
-
-bool MakeContextGuarded(const mjModel* m, mjrContext* con, int fontscale) {
-  void (*saved)(const char*) = mju_user_error;
-  std::jmp_buf here;
-  g_jump = &here;
-  mju_user_error = JumpOnError;
-  if (setjmp(here) != 0) {
-    mju_user_error = saved;
-    g_jump = nullptr;
-    return false;
-  }
-  mjr_makeContext(m, con, fontscale);
-  mju_user_error = saved;
-  g_jump = nullptr;
-  return true;
-}
 
 // Overlay text stays readable on large frames.
 int FontScaleFor(int height_px) {
@@ -62,22 +33,33 @@ GlScene::GlScene(const mjModel* m, int camera_id, int width_px, int height_px, b
   window_buf_.assign(4 * kWindowPx * kWindowPx, 0);
   MakeCurrent();
 
+  // MuJoCo reports failures here (no GL, buffers too large) through mju_error: the guard turns
+  // them into an exception on this thread.
   mjv_defaultScene(&scn_);
   mjr_defaultContext(&con_);
-  mjv_makeScene(m, &scn_, 2000);
-  if (!MakeContextGuarded(m, &con_, FontScaleFor(height_px))) {
+  const int fontscale = FontScaleFor(height_px);
+  std::string error;
+  const bool made = TryMujoco(
+      [this, m, fontscale] {
+        mjv_makeScene(m, &scn_, 2000);
+        mjr_makeContext(m, &con_, fontscale);
+      },
+      &error);
+  if (!made) {
     mjv_freeScene(&scn_);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx);
-    throw InputError(std::string("MuJoCo cannot make its render context on OSMesa: ") + g_error);
+    throw MujocoError("MuJoCo cannot make its render context on OSMesa: " + error);
   }
   if (con_.offWidth < width_px || con_.offHeight < height_px) {
     const std::string have = std::to_string(con_.offWidth) + " x " + std::to_string(con_.offHeight);
     mjr_freeContext(&con_);
     mjv_freeScene(&scn_);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx);
     throw InputError("the OpenGL off-screen buffer is only " + have + " px");
   }
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  CallMujoco("selecting the off-screen buffer", [this] { mjr_setBuffer(mjFB_OFFSCREEN, &con_); });
 
   // Shadows and reflections triple llvmpipe's time per frame (measured ~80 vs ~25 ms at
   // 640x480) and add nothing to judging a contact.
@@ -116,17 +98,21 @@ void GlScene::MakeCurrent() {
 void GlScene::UpdateScene(const mjData* d) {
   // mjv_updateScene takes a non-const mjData but only reads the state (it borrows and returns
   // the scratch stack): rendering never changes the simulation, which a test checks.
-  mjv_updateScene(m_, const_cast<mjData*>(d), &opt_, &pert_, &cam_, mjCAT_ALL, &scn_);
+  mjData* dd = const_cast<mjData*>(d);
+  CallMujoco("updating the scene",
+             [this, dd] { mjv_updateScene(m_, dd, &opt_, &pert_, &cam_, mjCAT_ALL, &scn_); });
 }
 
 void GlScene::Render(const mjData* d, const char* labels, const char* values, unsigned char* rgb) {
   MakeCurrent();
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   UpdateScene(d);
   const mjrRect viewport = {0, 0, width_, height_};
-  mjr_render(viewport, &scn_, &con_);
-  if (labels) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
-  mjr_readPixels(rgb, nullptr, viewport, &con_);
+  CallMujoco("rendering a frame", [this, &viewport, labels, values, rgb] {
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+    mjr_render(viewport, &scn_, &con_);
+    if (labels) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
+    mjr_readPixels(rgb, nullptr, viewport, &con_);
+  });
 }
 
 bool GlScene::Project(const mjData* d, const double p[3], double* col, double* row) {
