@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.h"
 #include "core/text.h"
@@ -19,14 +17,8 @@ const char* const kActuators[2] = {"shoulder_servo", "elbow_servo"};
 constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
-mjModel* BuildModel(const Scenario& s, const ArmWorkpiece& wp) {
-  const std::string file = s.plant.values.Choice("model");
-  const std::string path = ModelsDir() + "/" + file;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return LoadModelFromString(MergeFragment(ss.str(), wp.Fragment()), file);
+std::string BuildMjcf(const Scenario& s, const ArmWorkpiece& wp) {
+  return MergeFragment(ReadModelFile(s.plant.values.Choice("model")), wp.Fragment());
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
@@ -121,7 +113,7 @@ std::string Num(double v) { return NumberText(v, 4); }
 }  // namespace
 
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
-    : MujocoPlant(BuildModel(s, *workpiece), s.plant.values.Choice("model"), s.period_s(),
+    : MujocoPlant(BuildMjcf(s, *workpiece), s.plant.values.Choice("model"), s.period_s(),
                   s.timestep_s(), IntegratorFromName(s.physics.Choice("integrator"))),
       workpiece_(std::move(workpiece)) {
   const ParamValues& p = s.plant.values;
@@ -188,7 +180,12 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   SetContactGeoms({roller_geom_}, surface_geoms);
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name), sensor);
-  CaptureModelXml();
+  FinishModel(
+      "While a run goes on, the plant writes before every physics step the joint servos' "
+      "torques (controls of shoulder_servo and elbow_servo); " +
+      workpiece_->RuntimeNote() +
+      " At reset it puts the arm in the pose of inverse kinematics for the roller at the start "
+      "of the path, the initial gap above the surface.");
 
   extra_names_ = {"tau_shoulder_N_m", "tau_elbow_N_m", "q_shoulder_rad",
                   "q_elbow_rad",      "tool_tilt_rad", "f_normal_N"};

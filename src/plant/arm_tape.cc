@@ -83,6 +83,14 @@ void TapeWorkpiece::Bind(mjModel* m, const std::string& model_name) {
   mj_deleteData(d);
 }
 
+std::string TapeWorkpiece::RuntimeNote() const {
+  const std::string reset =
+      " At reset the tape takes its rest shape under gravity (the angles of its hinges).";
+  if (params_.support == TapeSupport::kMovingElastic)
+    return "the tape: the stage's height (position of the mocap body tape_stage)." + reset;
+  return "the tape: nothing (its support does not move)." + reset;
+}
+
 void TapeWorkpiece::BeforeStep(mjModel* /*m*/, mjData* d, double t_s) const {
   binding_->BeforeStep(d, t_s);
 }

@@ -53,6 +53,7 @@ class TapeWorkpiece final : public ArmWorkpiece {
   // stage above its rest height; 0 unless moving_elastic).
   const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
   void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const override;
+  std::string RuntimeNote() const override;
 
   const TapeParams& params() const { return params_; }
   const TapeRestPose& rest_pose() const { return rest_; }

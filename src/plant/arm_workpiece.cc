@@ -111,6 +111,11 @@ void SpringPlate::BeforeStep(mjModel* m, mjData* d, double t_s) const {
   d->qfrc_applied[plate_dof_] = m->body_subtreemass[plate_body_] * (-m->opt.gravity[2]);
 }
 
+std::string SpringPlate::RuntimeNote() const {
+  return "the spring plate: plate_z's stiffness k_e(t) (paper eq. 47; written here: k_e(0)) "
+         "and the fixture force that carries the plate's weight (applied force on plate_z).";
+}
+
 void SpringPlate::SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const {
   const double k_min = stiffness_.mean_N_per_m - stiffness_.amplitude_N_per_m;
   *hi_m = profile_.HeightAt(x_m);

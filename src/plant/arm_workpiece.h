@@ -40,6 +40,9 @@ class ArmWorkpiece {
   // the roller's x [m].
   virtual const std::vector<std::string>& ExtraNames() const = 0;
   virtual void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const = 0;
+
+  // One sentence for model.xml's comment: what BeforeStep and ResetState change at run time.
+  virtual std::string RuntimeNote() const = 0;
 };
 
 // The paper's §IV environment under the arm: a rigid plate on a vertical spring k_e(t) (eq. 47,
@@ -64,6 +67,7 @@ class SpringPlate final : public ArmWorkpiece {
   std::string ShapePointer() const override { return "/workpiece/profile"; }
   const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
   void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const override;
+  std::string RuntimeNote() const override;
 
   const SurfaceProfile& profile() const { return profile_; }
   const SpringStiffness& stiffness() const { return stiffness_; }

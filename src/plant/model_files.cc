@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
 
 namespace fb {
 
@@ -16,13 +15,13 @@ std::string ModelsDir() {
   return env && *env ? std::string(env) : std::string(FB_MODELS_DIR);
 }
 
-mjModel* LoadModelFile(const std::string& file) {
+std::string ReadModelFile(const std::string& file) {
   const std::string path = ModelsDir() + "/" + file;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return LoadModelFromString(ss.str(), file);
+  return ss.str();
 }
 
 std::string MjcfNumber(double v) {

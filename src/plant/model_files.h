@@ -10,8 +10,8 @@ namespace fb {
 // The models folder: $FORCEBENCH_MODELS if set, else the source tree's models/.
 std::string ModelsDir();
 
-// Loads models/<file>; throws InputError naming the path and MuJoCo's message.
-mjModel* LoadModelFile(const std::string& file);
+// The text of models/<file>; throws InputError naming the path when it cannot be read.
+std::string ReadModelFile(const std::string& file);
 
 // Text of v that MuJoCo's parser reads back as exactly the same double (%.17g).
 std::string MjcfNumber(double v);

@@ -1,17 +1,15 @@
 #include "plant/mujoco_plant.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
 #include "core/ticks.h"
+#include "plant/mjcf_writeback.h"
 #include "plant/mujoco_guard.h"
 
 namespace fb {
@@ -19,6 +17,31 @@ namespace {
 
 bool Contains(const std::vector<int>& v, int x) {
   return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+// text as an XML comment indented by two, wrapped at 100 columns.
+std::string Comment(const std::string& text) {
+  std::string out = "  <!--", word;
+  std::size_t line = out.size();
+  std::istringstream words(text);
+  while (words >> word) {
+    if (line + 1 + word.size() > 100) {
+      out += "\n      ";
+      line = 6;
+    } else {
+      out += ' ';
+      ++line;
+    }
+    out += word;
+    line += word.size();
+  }
+  return out + " -->";
+}
+
+std::string WithHeader(const std::string& xml, const std::string& header) {
+  MjcfText x(xml);
+  x.InsertAfterRoot(header);
+  return x.str();
 }
 
 // |qvel| beyond this means the state has left any physical meaning for a benchmark plant.
@@ -51,9 +74,14 @@ void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
     }
 }
 
-MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s, double timestep_s,
-                         int integrator)
-    : m_(m), model_name_(std::move(model_name)), period_s_(period_s) {
+MujocoPlant::MujocoPlant(std::string mjcf, std::string model_name, double period_s,
+                         double timestep_s, int integrator)
+    : model_name_(std::move(model_name)), model_xml_(std::move(mjcf)), period_s_(period_s) {
+  m_.reset(LoadModelFromString(model_xml_, model_name_));
+  mjModel* m = m_.get();
+  mjModel* base = nullptr;
+  CallMujoco(model_name_ + ": mj_copyModel", [m, &base] { base = mj_copyModel(nullptr, m); });
+  base_.reset(base);
   m->opt.timestep = timestep_s;
   m->opt.integrator = integrator;
   n_sub_ = static_cast<int>(ExactRatio(period_s, m->opt.timestep));
@@ -61,6 +89,8 @@ MujocoPlant::MujocoPlant(mjModel* m, std::string model_name, double period_s, do
     throw InputError(model_name_ + ": the control period is not a whole number of timesteps");
   d_.reset(MakeData(m, model_name_));
 }
+
+MujocoPlant::~MujocoPlant() = default;
 
 void MujocoPlant::SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms) {
   tool_geoms_ = std::move(tool_geoms);
@@ -73,20 +103,33 @@ void MujocoPlant::SetForceSensor(int sensor_id, int site_id, int sensed_body_id)
   sensed_body_ = sensed_body_id;
 }
 
-void MujocoPlant::CaptureModelXml() {
-  // mj_saveLastXML writes the model's real-valued parameters back into the last parsed XML.
-  char tmpl[] = "/tmp/forcebench-model-XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd < 0) throw InputError("cannot create a temporary file for the model");
-  close(fd);
-  char err[1000] = "";
-  const int ok = mj_saveLastXML(tmpl, m_.get(), err, sizeof(err));
-  std::ifstream in(tmpl);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::remove(tmpl);
-  if (!ok) throw InputError(model_name_ + ": cannot write the model back as MJCF: " + err);
-  model_xml_ = ss.str();
+void MujocoPlant::FinishModel(const std::string& runtime_note) {
+  if (!base_) throw std::logic_error(model_name_ + ": FinishModel called twice");
+  const std::string text = WriteBackMjcf(model_xml_, base_.get(), m_.get());
+  const std::string header = Comment("The model as simulated: " + model_name_ +
+                                     " with the scenario's values written in at full "
+                                     "precision. " +
+                                     runtime_note);
+  const std::string xml = WithHeader(text, header);
+  std::unique_ptr<mjModel, MjModelDeleter> done(LoadModelFromString(xml, model_name_));
+  const std::string diff = FirstModelDifference(m_.get(), done.get());
+  if (!diff.empty())
+    throw std::logic_error(model_name_ +
+                           ": the MJCF written back does not reproduce the model: " + diff);
+  model_xml_ = xml;
+  m_ = std::move(done);
+  d_.reset(MakeData(m_.get(), model_name_));
+  base_.reset();
+}
+
+void MujocoPlant::ReplaceModel(mjModel* m) {
+  std::unique_ptr<mjModel, MjModelDeleter> owned(m);
+  const std::string diff = FirstModelDifference(m_.get(), m);
+  if (diff.rfind("size ", 0) == 0)
+    throw InputError(model_name_ + ": the replacement model differs in " + diff.substr(5));
+  mjData* d = MakeData(m, model_name_);
+  m_ = std::move(owned);
+  d_.reset(d);
 }
 
 bool MujocoPlant::ForwardAndRead(double x_path_m, std::string* reason) {

@@ -26,18 +26,30 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
 // mass_kg (call mj_setConst afterwards).
 void SetSubtreeMass(mjModel* m, int body, double mass_kg);
 
+// A plant's model, from MJCF text to what is simulated (see plant/mjcf_writeback.h): the
+// constructor compiles the base MJCF; the subclass writes the scenario's parameters into m()
+// and calls FinishModel(), which writes them back into the text at full precision, compiles
+// that text and simulates the result, checked equal bit for bit to the edited model. So
+// ModelXml() is exactly the model simulated, whatever other threads compile meanwhile, up to
+// the values the plant changes while the run goes on (listed in the text's first comment).
 class MujocoPlant : public Plant {
  public:
-  // Takes ownership of m and sets its timestep and integrator. period_s / timestep_s must be
-  // whole (the scenario loader checks it).
-  MujocoPlant(mjModel* m, std::string model_name, double period_s, double timestep_s,
+  // Compiles mjcf (named model_name in messages) and sets its timestep and integrator.
+  // period_s / timestep_s must be whole (the scenario loader checks it). Throws InputError.
+  MujocoPlant(std::string mjcf, std::string model_name, double period_s, double timestep_s,
               int integrator);
+  ~MujocoPlant() override;
 
   PlantReading Read() const override { return reading_; }
   AdvanceResult Advance(Tick k, double x_c_m, double z_c_m, const PathState& path) override;
   std::string ModelXml() const override { return model_xml_; }
   const mjModel* model() const override { return m_.get(); }
   const mjData* data() const override { return d_.get(); }
+
+  // Simulates m (owned from now on) instead of the plant's own model, e.g. its ModelXml()
+  // loaded again, to replay a run; call Reset() next. m must have the same sizes (the plant
+  // keeps its element ids); throws InputError otherwise.
+  void ReplaceModel(mjModel* m);
 
  protected:
   // Called once at the start of each tick with the new command, before its substeps.
@@ -55,8 +67,11 @@ class MujocoPlant : public Plant {
   void SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms);
   // The force sensor and the body whose subtree hangs below it (for the gravity tare).
   void SetForceSensor(int sensor_id, int site_id, int sensed_body_id);
-  // Snapshot of the MJCF as simulated, after run-time parameters were written into m.
-  void CaptureModelXml();
+  // Ends the constructor's edits of m(): writes them into the MJCF, compiles it and from then
+  // on simulates that compile (m() and d() change). runtime_note says which values the plant
+  // changes while a run goes on; it heads the text as a comment. Throws std::logic_error when
+  // the text does not reproduce the edited model.
+  void FinishModel(const std::string& runtime_note);
 
   mjModel* m() { return m_.get(); }
   mjData* d() { return d_.get(); }
@@ -71,8 +86,9 @@ class MujocoPlant : public Plant {
  private:
   std::unique_ptr<mjModel, MjModelDeleter> m_;
   std::unique_ptr<mjData, MjDataDeleter> d_;
+  std::unique_ptr<mjModel, MjModelDeleter> base_;  // the base compile, until FinishModel
   std::string model_name_;
-  std::string model_xml_;
+  std::string model_xml_;  // the base MJCF until FinishModel, then the MJCF simulated
   double period_s_;
   int n_sub_;
   std::vector<int> tool_geoms_, workpiece_geoms_;

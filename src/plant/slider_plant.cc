@@ -10,7 +10,7 @@
 namespace fb {
 
 SliderPlant::SliderPlant(const Scenario& s)
-    : MujocoPlant(LoadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),
+    : MujocoPlant(ReadModelFile(s.plant.values.Choice("model")), s.plant.values.Choice("model"),
                   s.period_s(), s.timestep_s(),
                   IntegratorFromName(s.physics.Choice("integrator"))) {
   const ParamValues& p = s.plant.values;
@@ -55,7 +55,12 @@ SliderPlant::SliderPlant(const Scenario& s)
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name),
                  RequireId(mm, mjOBJ_BODY, "sensor", name));
-  CaptureModelXml();
+  FinishModel(
+      "While a run goes on, the plant writes before every physics step: plate_z's stiffness "
+      "k_e(t) (paper eq. 47; written here: k_e(0)) and its springref, the plate's rest height "
+      "under the path (the profile; written here: 0), the fixture force that carries the "
+      "plate's weight (applied force on plate_z) and the servo force (control of tool_servo). "
+      "At reset it puts the tool at the initial gap (tool_z).");
 
   extra_names_ = {"servo_force_N", "plate_z_m", "surface_rest_z_m", "k_e_N_per_m"};
   extras_.assign(extra_names_.size(), 0.0);
