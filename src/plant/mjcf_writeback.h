@@ -12,14 +12,17 @@
 // - opt.timestep, opt.integrator: <option timestep integrator>;
 // - a body's mass, inertia or inertial frame: an <inertial pos quat mass diaginertia> element
 //   in the body, with <compiler inertiafromgeom="auto"> so that it counts (bodies without one
-//   keep the inertia of their geoms); the body's geoms' explicit mass attributes are scaled by
-//   the same factor as the body, for the reader (with an <inertial> MuJoCo ignores them);
+//   keep the inertia of their geoms); its quat is the simulated principal frame moved by a few
+//   ulps where needed, so that the compiler's normalisation gives that frame bit for bit; the
+//   body's geoms' explicit mass attributes are scaled by the same factor as the body, for the
+//   reader (with an <inertial> MuJoCo ignores them);
 // - a joint's stiffness, damping, frictionloss, armature: attributes of the <joint>;
 // - a contact pair's solref, solimp, friction, margin, gap: attributes of the <pair>.
 // The values mj_setConst derives (subtree masses, inverse weights, the statistic whose mean
 // inertia scales the solver's tolerance) the compiler derives again, and the check covers them.
-// Anything else that differs is a std::logic_error naming the field (the plant changed
-// something this file does not know how to write).
+// Anything else that differs makes the check fail, naming the field (the plant changed
+// something this file does not know how to write): MujocoPlant::FinishModel throws
+// std::logic_error.
 #pragma once
 
 #include <mujoco/mujoco.h>
