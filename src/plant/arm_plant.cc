@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.h"
 #include "core/text.h"
@@ -19,9 +17,8 @@ const char* const kActuators[2] = {"shoulder_servo", "elbow_servo"};
 constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
-mjModel* BuildModel(const Scenario& s, const ArmWorkpiece& wp) {
-  const std::string file = s.plant.As<ArmParams>().model;
-  return LoadModelFromString(MergeFragment(ReadModelFile(file), wp.Fragment()), file);
+std::string BuildMjcf(const Scenario& s, const ArmWorkpiece& wp) {
+  return MergeFragment(ReadModelFile(s.plant.As<ArmParams>().model), wp.Fragment());
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
@@ -116,7 +113,7 @@ std::string Num(double v) { return NumberText(v, 4); }
 }  // namespace
 
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
-    : MujocoPlant(BuildModel(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
+    : MujocoPlant(BuildMjcf(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
                   s.timestep_s(), IntegratorFromName(s.physics.integrator)),
       workpiece_(std::move(workpiece)) {
   const ArmParams& p = s.plant.As<ArmParams>();
@@ -141,7 +138,7 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   SetBodyMass(mm, link2, p.link2_mass_kg);
   SetSubtreeMass(mm, flange, p.tool_mass_kg);
   workpiece_->Bind(mm, name);
-  mj_setConst(mm, d());
+  SetConst(mm, d(), name);
 
   const ArmGeometry g = GeometryFrom(mm, name, jnt, link1, link2, roller, roller_geom_);
   kin_ = ArmKinematics(g, {p.elbow_margin_rad, p.max_tool_tilt_rad});
@@ -183,7 +180,12 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
   SetContactGeoms({roller_geom_}, surface_geoms);
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name), sensor);
-  CaptureModelXml();
+  FinishModel(
+      "While a run goes on, the plant writes before every physics step the joint servos' "
+      "torques (controls of shoulder_servo and elbow_servo); " +
+      workpiece_->RuntimeNote() +
+      " At reset it puts the arm in the pose of inverse kinematics for the roller at the start "
+      "of the path, the initial gap above the surface.");
 
   extra_names_ = {"tau_shoulder_N_m", "tau_elbow_N_m", "q_shoulder_rad",
                   "q_elbow_rad",      "tool_tilt_rad", "f_normal_N"};
@@ -240,7 +242,7 @@ void ArmPlant::CheckReach(const Scenario& s) const {
 JointAngles ArmPlant::Joints() const { return {d()->qpos[qpos_[0]], d()->qpos[qpos_[1]]}; }
 
 void ArmPlant::Reset() {
-  mj_resetData(m(), d());
+  ResetData(m(), d(), model_name());
   workpiece_->ResetState(m(), d());
   const IkSolution sol = kin_.Solve(start_x_m_, initial_z_m_);
   d()->qpos[qpos_[0]] = sol.q.q1;

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
 
 namespace fb {
 namespace {
@@ -39,10 +38,6 @@ std::string ReadModelFile(const std::string& file) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-mjModel* LoadModelFile(const std::string& file) {
-  return LoadModelFromString(ReadModelFile(file), file);
 }
 
 std::string MjcfNumber(double v) {

@@ -10,7 +10,7 @@
 namespace fb {
 
 SliderPlant::SliderPlant(const Scenario& s)
-    : MujocoPlant(LoadModelFile(s.plant.As<SliderParams>().model), s.plant.As<SliderParams>().model,
+    : MujocoPlant(ReadModelFile(s.plant.As<SliderParams>().model), s.plant.As<SliderParams>().model,
                   s.period_s(), s.timestep_s(), IntegratorFromName(s.physics.integrator)) {
   const SliderParams& p = s.plant.As<SliderParams>();
   const SpringPlateParams& w = s.workpiece.As<SpringPlateParams>();
@@ -45,7 +45,7 @@ SliderPlant::SliderPlant(const Scenario& s)
   mm->pair_solref[mjNREF * pair + 0] = w.contact_timeconst_s;
   mm->pair_solimp[mjNIMP * pair + 0] = w.contact_impedance;
   mm->pair_solimp[mjNIMP * pair + 1] = w.contact_impedance;
-  mj_setConst(mm, d());
+  SetConst(mm, d(), name);
   plate_weight_N_ = mm->body_subtreemass[plate_body] * (-mm->opt.gravity[2]);
   initial_gap_m_ = s.task.initial_gap_m;
 
@@ -54,14 +54,19 @@ SliderPlant::SliderPlant(const Scenario& s)
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name),
                  RequireId(mm, mjOBJ_BODY, "sensor", name));
-  CaptureModelXml();
+  FinishModel(
+      "While a run goes on, the plant writes before every physics step: plate_z's stiffness "
+      "k_e(t) (paper eq. 47; written here: k_e(0)) and its springref, the plate's rest height "
+      "under the path (the profile; written here: 0), the fixture force that carries the "
+      "plate's weight (applied force on plate_z) and the servo force (control of tool_servo). "
+      "At reset it puts the tool at the initial gap (tool_z).");
 
   extra_names_ = {"servo_force_N", "plate_z_m", "surface_rest_z_m", "k_e_N_per_m"};
   extras_.assign(extra_names_.size(), 0.0);
 }
 
 void SliderPlant::Reset() {
-  mj_resetData(m(), d());
+  ResetData(m(), d(), model_name());
   d()->qpos[tool_qpos_] = initial_gap_m_;
   last_servo_force_N_ = 0.0;
   z_from_ = z_to_ = initial_gap_m_;
