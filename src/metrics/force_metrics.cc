@@ -72,22 +72,6 @@ TrackingMetrics Tracking(const std::vector<double>& t, const std::vector<double>
   return m;
 }
 
-ContactLossMetrics Losses(const std::vector<double>& f, const MetricsConfig& cfg) {
-  ContactLossMetrics l;
-  bool touched = false, in_contact = false;
-  for (double x : f) {
-    const bool above = x > cfg.contact_threshold_N;
-    if (!touched) {
-      touched = in_contact = above;
-      continue;
-    }
-    if (in_contact && !above) ++l.count;
-    if (!above) l.total_time_s += cfg.period_s;
-    in_contact = above;
-  }
-  return l;
-}
-
 }  // namespace
 
 ForceMetrics ComputeForceMetrics(const std::vector<double>& t, const std::vector<double>& f,
@@ -95,7 +79,8 @@ ForceMetrics ComputeForceMetrics(const std::vector<double>& t, const std::vector
   ForceMetrics m;
   m.contact = Contact(t, f, f_d, cfg);
   m.tracking = Tracking(t, f, f_d, cfg);
-  m.losses = Losses(f, cfg);
+  const double inf = std::numeric_limits<double>::infinity();
+  m.losses = ContactLossesIn(t, f, cfg, Window{-inf, inf});
   return m;
 }
 
@@ -114,6 +99,25 @@ SeriesStats StatsOver(const std::vector<double>& t, const std::vector<double>& x
   s.max = hi;
   s.mean = sum / static_cast<double>(s.samples);
   return s;
+}
+
+ContactLossMetrics ContactLossesIn(const std::vector<double>& t, const std::vector<double>& f,
+                                   const MetricsConfig& cfg, const Window& w) {
+  ContactLossMetrics l;
+  bool touched = false, in_contact = false;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const bool above = f[k] > cfg.contact_threshold_N;
+    if (!touched) {
+      touched = in_contact = above;
+      continue;
+    }
+    if (w.Contains(t[k])) {
+      if (in_contact && !above) ++l.count;
+      if (!above) l.total_time_s += cfg.period_s;
+    }
+    in_contact = above;
+  }
+  return l;
 }
 
 double PeakAbs(const std::vector<double>& x) {

@@ -62,6 +62,11 @@ struct SeriesStats {
 };
 SeriesStats StatsOver(const std::vector<double>& t, const std::vector<double>& x, const Window& w);
 
+// Contact losses counted at the samples inside w (after the series' first contact): a drop is
+// a sample at or below the threshold right after one above it.
+ContactLossMetrics ContactLossesIn(const std::vector<double>& t, const std::vector<double>& f,
+                                   const MetricsConfig& cfg, const Window& w);
+
 // Largest |x| over the whole series (0 for an empty one).
 double PeakAbs(const std::vector<double>& x);
 

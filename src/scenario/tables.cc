@@ -40,6 +40,19 @@ ParamTable MetricsTable() {
       NumberParam("settling_band_pct", 5.0, 0.01, 100.0, "settling band around f_d, % of f_d"),
       NonNegativeParam("settling_allowance_s", 0.5,
                        "tracking window starts this long after tracking_start_s"),
+      PositiveParam("stability_detrend_s", 0.25,
+                    "stability: moving-average window; the force error minus its average is "
+                    "what the loop does by itself"),
+      NumberParam("stability_segment_fraction", 0.25, 0.01, 0.5,
+                  "stability: start and end segments compared, fraction of the tracking window"),
+      PositiveParam("stability_oscillation_pct", 1.0,
+                    "stability: oscillation amplitude that counts, % of f_d"),
+      IntegerParam("stability_min_cycles", 3, 1, 1000,
+                   "stability: full cycles in the end segment that make an oscillation"),
+      NumberParam("stability_growth_ratio", 2.0, 1.0, 1e6,
+                  "stability: end/start oscillation amplitude beyond which it grows (unstable)"),
+      IntegerParam("stability_contact_losses", 2, 1, 1000000,
+                   "stability: contact losses while tracking that make a run unstable"),
   };
 }
 

@@ -1,0 +1,154 @@
+#include "metrics/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace fb {
+namespace {
+
+// Residual statistics over the samples of one segment whose whole averaging window
+// [k − h, k + h] lies inside the series.
+struct Segment {
+  double sum_sq = 0.0;
+  std::size_t samples = 0;  // evaluable samples
+  double envelope = 0.0;    // max |Δf| over every sample of the segment
+  double f_d_sum = 0.0;
+  std::size_t all = 0;
+  bool within_band = true;
+  double Amplitude() const {
+    return samples > 0 ? std::sqrt(2.0 * sum_sq / static_cast<double>(samples)) : kNoValue;
+  }
+};
+
+std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+const char* VerdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kSettled:
+      return "settled";
+    case Verdict::kOscillating:
+      return "oscillating";
+    case Verdict::kUnstable:
+      return "unstable";
+    case Verdict::kUndetermined:
+      return "undetermined";
+  }
+  return "?";
+}
+
+StabilityConfig StabilityConfigFrom(const ParamValues& m) {
+  StabilityConfig c;
+  c.detrend_s = m.Num("stability_detrend_s");
+  c.segment_fraction = m.Num("stability_segment_fraction");
+  c.oscillation_pct = m.Num("stability_oscillation_pct");
+  c.min_cycles = m.Int("stability_min_cycles");
+  c.growth_ratio = m.Num("stability_growth_ratio");
+  c.contact_losses = m.Int("stability_contact_losses");
+  return c;
+}
+
+Stability ComputeStability(const std::vector<double>& t, const std::vector<double>& f,
+                           const std::vector<double>& f_d, const MetricsConfig& cfg,
+                           const StabilityConfig& sc) {
+  Stability s;
+  const Window& w = cfg.tracking;
+  const double len = (w.t1_s - w.t0_s) * sc.segment_fraction;
+  s.start = Window{w.t0_s, w.t0_s + len};
+  s.end = Window{w.t1_s - len, w.t1_s};
+  const std::size_t n = t.size();
+
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(f[k]) || !std::isfinite(f_d[k])) {
+      s.verdict = Verdict::kUnstable;
+      s.reason = Format("the force is not finite at t = %g s", t[k]);
+      return s;
+    }
+  s.contact_losses = ContactLossesIn(t, f, cfg, w).count;
+
+  // Centred moving average of Δf over 2h + 1 samples, from prefix sums.
+  const std::size_t h =
+      static_cast<std::size_t>(std::max(1.0, std::round(sc.detrend_s / cfg.period_s / 2.0)));
+  std::vector<double> sum(n + 1, 0.0);
+  for (std::size_t k = 0; k < n; ++k) sum[k + 1] = sum[k] + (f[k] - f_d[k]);
+  const double width = static_cast<double>(2 * h + 1);
+
+  Segment a, b;
+  const double band = cfg.settling_band_pct / 100.0;
+  std::vector<double> r_end;  // residual over the end segment, for the sign changes
+  r_end.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool in_a = s.start.Contains(t[k]), in_b = s.end.Contains(t[k]);
+    if (!in_a && !in_b) continue;
+    const double e = f[k] - f_d[k];
+    for (Segment* g : {in_a ? &a : nullptr, in_b ? &b : nullptr}) {
+      if (!g) continue;
+      g->envelope = std::max(g->envelope, std::fabs(e));
+      g->f_d_sum += f_d[k];
+      ++g->all;
+      if (std::fabs(e) > band * std::fabs(f_d[k])) g->within_band = false;
+      if (k < h || k + h >= n) continue;
+      const double r = e - (sum[k + h + 1] - sum[k - h]) / width;
+      g->sum_sq += r * r;
+      ++g->samples;
+      if (g == &b) r_end.push_back(r);
+    }
+  }
+  if (a.all > 0) s.envelope_start_N = a.envelope;
+  if (b.all > 0) {
+    s.envelope_end_N = b.envelope;
+    s.within_band_at_end = b.within_band;
+  }
+  s.amplitude_start_N = a.Amplitude();
+  s.amplitude_end_N = b.Amplitude();
+
+  if (s.contact_losses >= sc.contact_losses) {
+    s.verdict = Verdict::kUnstable;
+    s.reason = Format("contact lost %g times while tracking", s.contact_losses);
+    return s;
+  }
+  if (a.samples < 2 * h + 1 || b.samples < 2 * h + 1) {
+    s.verdict = Verdict::kUndetermined;
+    s.reason = Format("the tracking window holds too little of the run to judge (%g s)",
+                      static_cast<double>(std::min(a.samples, b.samples)) * cfg.period_s);
+    return s;
+  }
+
+  const double f_d_end = std::fabs(b.f_d_sum / static_cast<double>(b.all));
+  s.amplitude_min_N = sc.oscillation_pct / 100.0 * f_d_end;
+  const double hyst = s.amplitude_min_N / 2.0;
+  int side = 0;
+  for (double r : r_end) {
+    const int now = r > hyst ? 1 : (r < -hyst ? -1 : 0);
+    if (now != 0 && side != 0 && now != side) ++s.sign_changes;
+    if (now != 0) side = now;
+  }
+  s.frequency_Hz = s.sign_changes / 2.0 / (static_cast<double>(b.samples) * cfg.period_s);
+  s.growth = s.amplitude_start_N > 0.0 ? s.amplitude_end_N / s.amplitude_start_N : kNoValue;
+
+  const bool oscillates =
+      s.amplitude_end_N >= s.amplitude_min_N && s.sign_changes >= 2 * sc.min_cycles;
+  const bool grows = s.amplitude_end_N >= sc.growth_ratio * s.amplitude_start_N;
+  if (oscillates && grows) {
+    s.verdict = Verdict::kUnstable;
+    s.reason = Format("an oscillation grows from %.3g N to %.3g N at %.3g Hz", s.amplitude_start_N,
+                      s.amplitude_end_N, s.frequency_Hz);
+  } else if (oscillates) {
+    s.verdict = Verdict::kOscillating;
+    s.reason = Format("a sustained oscillation of %.3g N (%.3g %% of f_d) at %.3g Hz",
+                      s.amplitude_end_N, 100.0 * s.amplitude_end_N / f_d_end, s.frequency_Hz);
+  } else {
+    s.verdict = Verdict::kSettled;
+    s.reason = Format("oscillation %.3g N below %.3g N, contact held", s.amplitude_end_N,
+                      s.amplitude_min_N);
+  }
+  return s;
+}
+
+}  // namespace fb

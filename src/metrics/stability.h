@@ -1,0 +1,85 @@
+// Stability verdict of one run (SPEC §7): a pure function of the recorded force series, so a
+// run that never settles is never mistaken for a result.
+//
+// "Settled" means bounded, not growing and not oscillating by itself, not "error near zero":
+// a controller following a moving surface (the sine profile, the moving tape support) keeps a
+// force error at the disturbance's frequency, and that is a result. The criterion separates
+// the two by frequency. Over the tracking window, the force error Δf = f − f_d is split into
+// a slow part (its centred moving average over detrend_s) and the residual r = Δf − slow part,
+// which holds what the loop does by itself: a limit cycle, a growing oscillation, chatter.
+// The first and the last segment_fraction of the tracking window are compared:
+//
+//   A = √2 · rms(r) over a segment  (the amplitude of a sine with that rms)
+//   A_min = oscillation_pct % of f_d (mean f_d over the end segment)
+//   n = sign changes of r in the end segment, counted with hysteresis ±A_min/2
+//
+//   unstable     the force is not finite; or contact is lost (a drop below the contact
+//                threshold) at least contact_losses times inside the tracking window; or
+//                A_end ≥ A_min, n ≥ 2·min_cycles and A_end ≥ growth_ratio · A_start
+//                (an oscillation that grows)
+//   oscillating  A_end ≥ A_min and n ≥ 2·min_cycles (a sustained oscillation, not growing)
+//   settled      otherwise
+//   undetermined a segment holds less than one detrend window of samples whose whole
+//                averaging window was recorded (a short tracking window, or a run that ended
+//                before its tracking window did)
+//
+// The defaults, from forcebench's runs: the shipped suites' residuals stay below 0.3 % of f_d
+// (sensor noise seen through the loop), while the slider's Coulomb-friction limit cycle under
+// AHI starts at 1.7 % (σ = 0.2, 5 Hz) and grows to 15 % (σ = 0.8, 9 Hz); A_min = 1 % of f_d,
+// a fifth of the default settling band, sits between. detrend_s = 0.25 s passes oscillations
+// above about 2 Hz into r (fully from 4 Hz, the average's first null) and keeps the suites'
+// disturbances (sine surface 0.5 Hz, k_e 0.25 Hz, moving support 0.1 Hz) in the slow part, of
+// which r keeps less than 2 %. The error envelope max|Δf| per segment and whether the end
+// segment stayed inside the settling band are reported as evidence, not judged: a tracked
+// disturbance legitimately leaves the band (HI on the sine surface) or grows along the path
+// (HI on the tape as the roller nears the moving support).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "metrics/force_metrics.h"
+
+namespace fb {
+
+enum class Verdict { kSettled, kOscillating, kUnstable, kUndetermined };
+const char* VerdictName(Verdict v);  // "settled", "oscillating", "unstable", "undetermined"
+
+// Thresholds of the criterion; the scenario's metrics section declares the same defaults
+// (stability_* keys, see StabilityConfigFrom).
+struct StabilityConfig {
+  double detrend_s = 0.25;         // moving-average window that defines the slow part [s]
+  double segment_fraction = 0.25;  // start and end segments, fraction of the tracking window
+  double oscillation_pct = 1.0;    // A_min, % of f_d
+  int min_cycles = 3;              // full cycles of r in the end segment for an oscillation
+  double growth_ratio = 2.0;       // A_end / A_start beyond which an oscillation grows
+  int contact_losses = 2;          // drops while tracking that make a run unstable
+};
+
+// From a validated scenario metrics section (its stability_* values).
+StabilityConfig StabilityConfigFrom(const ParamValues& metrics);
+
+struct Stability {
+  Verdict verdict = Verdict::kUndetermined;
+  std::string reason;                   // one line: which rule decided, with its numbers
+  Window start, end;                    // the segments compared [s]
+  double envelope_start_N = kNoValue;   // max |Δf| over the start segment
+  double envelope_end_N = kNoValue;     // max |Δf| over the end segment
+  double amplitude_start_N = kNoValue;  // A over the start segment
+  double amplitude_end_N = kNoValue;    // A over the end segment
+  double amplitude_min_N = kNoValue;    // A_min
+  double growth = kNoValue;             // A_end / A_start
+  int sign_changes = 0;                 // n
+  double frequency_Hz = kNoValue;       // n / 2 / end segment duration
+  int contact_losses = 0;               // drops below the threshold inside the tracking window
+  bool within_band_at_end = false;      // |Δf| ≤ band·f_d at every sample of the end segment
+};
+
+// t, f (true force) and f_d have the same length; windows, threshold, band and period as in
+// ComputeForceMetrics.
+Stability ComputeStability(const std::vector<double>& t, const std::vector<double>& f,
+                           const std::vector<double>& f_d, const MetricsConfig& cfg,
+                           const StabilityConfig& sc = {});
+
+}  // namespace fb
