@@ -13,6 +13,18 @@ std::map<std::string, double> ImpedanceDerived(const ParamValues& v, double peri
           {"b_d_T_over_m_d", b * period_s / m}};
 }
 
+// The σ (AHI) or σ_max (DAHI) used, beside the bound.
+std::map<std::string, double> AhiDerived(const ParamValues& v, double period_s) {
+  auto d = ImpedanceDerived(v, period_s);
+  d["sigma"] = v.Num("sigma");
+  return d;
+}
+std::map<std::string, double> DahiDerived(const ParamValues& v, double period_s) {
+  auto d = ImpedanceDerived(v, period_s);
+  d["sigma_max"] = v.Num("sigma_max");
+  return d;
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& ControllerRegistry() {
@@ -20,9 +32,9 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
       {"hi", "hybrid impedance, σ = 0 (paper eq. 10-11)", HiParamTable, MakeHi, CheckImpedance,
        ImpedanceDerived},
       {"ahi", "adaptive hybrid impedance, constant σ (Jung/Hsia/Bonitz; paper eq. 12-13)",
-       AhiParamTable, MakeAhi, CheckAhi, ImpedanceDerived},
+       AhiParamTable, MakeAhi, CheckAhi, AhiDerived},
       {"dahi", "dynamic adaptive hybrid impedance, σ from |Δf| and |Δf'| (paper eq. 29)",
-       DahiParamTable, MakeDahi, CheckDahi, ImpedanceDerived},
+       DahiParamTable, MakeDahi, CheckDahi, DahiDerived},
   };
   return kRows;
 }

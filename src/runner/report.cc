@@ -8,6 +8,7 @@
 #include "control/registry.h"
 #include "core/build_info.h"
 #include "metrics/force_metrics.h"
+#include "metrics/stability.h"
 
 namespace fb {
 namespace {
@@ -51,6 +52,25 @@ ordered_json StatsJson(const SeriesStats& s) {
 
 ordered_json WindowJson(const Window& w) { return ordered_json::array({w.t0_s, w.t1_s}); }
 
+ordered_json StabilityJson(const Stability& s) {
+  ordered_json o;
+  o["verdict"] = VerdictName(s.verdict);
+  o["reason"] = s.reason;
+  o["start_segment_s"] = WindowJson(s.start);
+  o["end_segment_s"] = WindowJson(s.end);
+  o["error_envelope_start_N"] = Num(s.envelope_start_N);
+  o["error_envelope_end_N"] = Num(s.envelope_end_N);
+  o["oscillation_amplitude_start_N"] = Num(s.amplitude_start_N);
+  o["oscillation_amplitude_end_N"] = Num(s.amplitude_end_N);
+  o["oscillation_amplitude_min_N"] = Num(s.amplitude_min_N);
+  o["oscillation_growth"] = Num(s.growth);
+  o["sign_changes"] = s.sign_changes;
+  o["frequency_Hz"] = Num(s.frequency_Hz);
+  o["contact_losses_tracking"] = s.contact_losses;
+  o["within_band_at_end"] = s.within_band_at_end;
+  return o;
+}
+
 MetricsConfig ConfigOf(const Scenario& s) {
   const double duration = s.task.Num("duration_s");
   const double t_track = s.task.Num("tracking_start_s");
@@ -78,8 +98,10 @@ void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& teleme
   const MetricsConfig cfg = ConfigOf(s);
   const std::vector<double> t = r->series.Column("t_s");
   const std::vector<double> f_d = r->series.Column("f_d_N");
-  r->force_true = ComputeForceMetrics(t, r->series.Column("f_true_N"), f_d, cfg);
+  const std::vector<double> f_true = r->series.Column("f_true_N");
+  r->force_true = ComputeForceMetrics(t, f_true, f_d, cfg);
   r->force_measured = ComputeForceMetrics(t, r->series.Column("f_meas_N"), f_d, cfg);
+  r->stability = ComputeStability(t, f_true, f_d, cfg, StabilityConfigFrom(s.metrics));
   const Window approach = ApproachOf(r->force_true, cfg);
   r->telemetry.clear();
   for (const std::string& name : telemetry_names) {
@@ -109,6 +131,8 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   ctl["preset"] = s.controller.preset;
   for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.values, T))
     ctl[k] = v;
+  if (s.controller.values.Has("allow_unstable"))
+    ctl["allow_unstable"] = s.controller.values.Bool("allow_unstable");
   m["controller"] = ctl;
   ordered_json windows;
   windows["approach_s"] = WindowJson(ApproachOf(r.force_true, cfg));
@@ -117,6 +141,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   m["windows"] = windows;
   m["force_true"] = ForceJson(r.force_true);
   m["force_measured"] = ForceJson(r.force_measured);
+  m["stability"] = StabilityJson(r.stability);
 
   ordered_json tel = ordered_json::object();
   for (const TelemetryStats& ts : r.telemetry) {

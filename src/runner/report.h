@@ -17,7 +17,7 @@ namespace fb {
 // run's MuJoCo warnings in "mujoco_warnings"; the git revision taken at build time.
 inline constexpr int kMetricsSchemaVersion = 2;
 
-// Fills r->force_true, r->force_measured and r->telemetry from r->series.
+// Fills r->force_true, r->force_measured, r->stability and r->telemetry from r->series.
 void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
                        RunResult* r);
 

@@ -14,6 +14,7 @@
 
 #include "core/ticks.h"
 #include "metrics/force_metrics.h"
+#include "metrics/stability.h"
 #include "record/series.h"
 #include "scenario/scenario.h"
 
@@ -58,6 +59,7 @@ struct RunResult {
   std::string reason;  // why it did not complete
   ForceMetrics force_true;
   ForceMetrics force_measured;
+  Stability stability;  // of the true force (SPEC §7)
   std::vector<TelemetryStats> telemetry;
   std::vector<std::string> mujoco_warnings;  // MuJoCo warnings of this run only
   RunTiming timing;
