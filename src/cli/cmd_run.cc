@@ -55,6 +55,13 @@ int DoRun(const RunArgs& a) {
                    r.reason.c_str());
       rc = kExitRunFailed;
     }
+    // A completed run that does not settle is a result, not a failure (exit 0), but never a
+    // quiet one: one line on stderr, even with --quiet.
+    const auto& stab = r.metrics["stability"];
+    if (r.outcome == Outcome::kCompleted && stab["verdict"] != "settled")
+      std::fprintf(stderr, "forcebench: run %s is %s: %s\n", s.name.c_str(),
+                   stab["verdict"].get<std::string>().c_str(),
+                   stab["reason"].get<std::string>().c_str());
     rows.push_back(SummaryRowFrom(s, r.metrics));
   }
   PrintSummary(rows, stdout);

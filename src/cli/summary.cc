@@ -32,6 +32,7 @@ SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& m) {
   r.name = s.name;
   r.controller = Label(s);
   r.outcome = m["outcome"]["status"].get<std::string>();
+  r.stability = m["stability"]["verdict"].get<std::string>();
   r.overshoot_pct = Get(m, {"force_true", "contact", "overshoot_pct"});
   r.rise_time_s = Get(m, {"force_true", "contact", "rise_time_s"});
   r.rmse_N = Get(m, {"force_true", "tracking", "rmse_N"});
@@ -42,12 +43,14 @@ SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& m) {
 }
 
 void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out) {
-  std::fprintf(out, "%-32s %-14s %-10s %10s %8s %9s %9s %9s %9s\n", "run", "controller", "outcome",
-               "overshoot%", "rise_s", "rmse_N", "maxerr_N", "sig_appr", "sig_track");
+  std::fprintf(out, "%-32s %-14s %-10s %-12s %10s %8s %9s %9s %9s %9s\n", "run", "controller",
+               "outcome", "stability", "overshoot%", "rise_s", "rmse_N", "maxerr_N", "sig_appr",
+               "sig_track");
   for (const SummaryRow& r : rows)
-    std::fprintf(out, "%-32s %-14s %-10s %10.2f %8.3f %9.4f %9.4f %9.5f %9.5f\n", r.name.c_str(),
-                 r.controller.c_str(), r.outcome.c_str(), r.overshoot_pct, r.rise_time_s, r.rmse_N,
-                 r.max_abs_err_N, r.sigma_approach_mean, r.sigma_tracking_mean);
+    std::fprintf(out, "%-32s %-14s %-10s %-12s %10.2f %8.3f %9.4f %9.4f %9.5f %9.5f\n",
+                 r.name.c_str(), r.controller.c_str(), r.outcome.c_str(), r.stability.c_str(),
+                 r.overshoot_pct, r.rise_time_s, r.rmse_N, r.max_abs_err_N, r.sigma_approach_mean,
+                 r.sigma_tracking_mean);
 }
 
 }  // namespace fb

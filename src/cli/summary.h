@@ -1,5 +1,5 @@
-// The summary table printed after runs: one row per run, headline metrics of the true force
-// and the mean σ during the approach and the tracking window.
+// The summary table printed after runs: one row per run, its outcome and stability verdict,
+// headline metrics of the true force and the mean σ during the approach and the tracking window.
 #pragma once
 
 #include <cstdio>
@@ -12,7 +12,7 @@
 namespace fb {
 
 struct SummaryRow {
-  std::string name, controller, outcome;
+  std::string name, controller, outcome, stability;
   double overshoot_pct, rise_time_s, rmse_N, max_abs_err_N, sigma_approach_mean,
       sigma_tracking_mean;
 };
