@@ -50,6 +50,9 @@ TEST_F(ArmSim, EveryRunCompletesWithoutMujocoWarnings) {
   for (const char* s : kSurfaces)
     for (const char* c : kControllers)
       EXPECT_EQ(Run(s, c, "arm").outcome, Outcome::kCompleted) << s << " " << c;
+  for (const char* s : kSurfaces)
+    for (const char* c : kControllers)
+      EXPECT_EQ(Run(s, c, "arm").metrics["stability"]["verdict"], "settled") << s << " " << c;
   EXPECT_EQ(runs_->size(), 15u);
   EXPECT_TRUE(TakeMujocoWarnings().empty());
 }

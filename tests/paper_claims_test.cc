@@ -52,6 +52,14 @@ TEST_F(PaperSim, EveryRunCompletes) {
   EXPECT_EQ(runs_->size(), 15u);
 }
 
+// The suite's runs are results: every one settles (metrics.json stability verdict), the sine
+// surface's included, whose error follows the surface beyond the settling band.
+TEST_F(PaperSim, EveryRunSettles) {
+  for (const auto& [name, r] : *runs_)
+    EXPECT_EQ(r.metrics["stability"]["verdict"], "settled")
+        << name << ": " << r.metrics["stability"].dump();
+}
+
 // Claim 1: contact overshoot grows with σ: AHI 0.05 > AHI 0.01 > HI.
 TEST_F(PaperSim, Claim1OvershootGrowsWithSigma) {
   for (const char* s : kSurfaces) {

@@ -85,6 +85,9 @@ TEST(PaperExp, SuiteReproducesTheExperimentClaims) {
   for (const char* sup : kSupports)
     for (const char* c : kControllers)
       EXPECT_EQ(s.Run(sup, c).outcome, Outcome::kCompleted) << sup << " " << c;
+  for (const char* sup : kSupports)
+    for (const char* c : kControllers)
+      EXPECT_EQ(s.Run(sup, c).metrics["stability"]["verdict"], "settled") << sup << " " << c;
   EXPECT_TRUE(TakeMujocoWarnings().empty());
 
   std::printf("15 runs of 35 s in %.1f s wall\n", wall);
