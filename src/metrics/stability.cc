@@ -108,30 +108,35 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
   s.amplitude_start_N = a.Amplitude();
   s.amplitude_end_N = b.Amplitude();
 
+  const bool judged = a.samples >= 2 * h + 1 && b.samples >= 2 * h + 1;
+  if (b.all > 0) {
+    const double f_d_end = std::fabs(b.f_d_sum / static_cast<double>(b.all));
+    s.amplitude_min_N = sc.oscillation_pct / 100.0 * f_d_end;
+  }
+  if (b.samples > 0) {
+    const double hyst = s.amplitude_min_N / 2.0;
+    int side = 0;
+    for (double r : r_end) {
+      const int now = r > hyst ? 1 : (r < -hyst ? -1 : 0);
+      if (now != 0 && side != 0 && now != side) ++s.sign_changes;
+      if (now != 0) side = now;
+    }
+    s.frequency_Hz = s.sign_changes / 2.0 / (static_cast<double>(b.samples) * cfg.period_s);
+  }
+  if (a.samples > 0 && b.samples > 0 && s.amplitude_start_N > 0.0)
+    s.growth = s.amplitude_end_N / s.amplitude_start_N;
+
   if (s.contact_losses >= sc.contact_losses) {
     s.verdict = Verdict::kUnstable;
     s.reason = Format("contact lost %g times while tracking", s.contact_losses);
     return s;
   }
-  if (a.samples < 2 * h + 1 || b.samples < 2 * h + 1) {
+  if (!judged) {
     s.verdict = Verdict::kUndetermined;
     s.reason = Format("the tracking window holds too little of the run to judge (%g s)",
                       static_cast<double>(std::min(a.samples, b.samples)) * cfg.period_s);
     return s;
   }
-
-  const double f_d_end = std::fabs(b.f_d_sum / static_cast<double>(b.all));
-  s.amplitude_min_N = sc.oscillation_pct / 100.0 * f_d_end;
-  const double hyst = s.amplitude_min_N / 2.0;
-  int side = 0;
-  for (double r : r_end) {
-    const int now = r > hyst ? 1 : (r < -hyst ? -1 : 0);
-    if (now != 0 && side != 0 && now != side) ++s.sign_changes;
-    if (now != 0) side = now;
-  }
-  s.frequency_Hz = s.sign_changes / 2.0 / (static_cast<double>(b.samples) * cfg.period_s);
-  s.growth = s.amplitude_start_N > 0.0 ? s.amplitude_end_N / s.amplitude_start_N : kNoValue;
-
   const bool oscillates =
       s.amplitude_end_N >= s.amplitude_min_N && s.sign_changes >= 2 * sc.min_cycles;
   const bool grows = s.amplitude_end_N >= sc.growth_ratio * s.amplitude_start_N;
@@ -141,8 +146,9 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
                       s.amplitude_end_N, s.frequency_Hz);
   } else if (oscillates) {
     s.verdict = Verdict::kOscillating;
-    s.reason = Format("a sustained oscillation of %.3g N (%.3g %% of f_d) at %.3g Hz",
-                      s.amplitude_end_N, 100.0 * s.amplitude_end_N / f_d_end, s.frequency_Hz);
+    s.reason =
+        Format("a sustained oscillation of %.3g N (%.3g %% of f_d) at %.3g Hz", s.amplitude_end_N,
+               sc.oscillation_pct * s.amplitude_end_N / s.amplitude_min_N, s.frequency_Hz);
   } else {
     s.verdict = Verdict::kSettled;
     s.reason = Format("oscillation %.3g N below %.3g N, contact held", s.amplitude_end_N,
