@@ -25,11 +25,11 @@
 //
 // The defaults, from forcebench's runs: the shipped suites' residuals stay below 0.3 % of f_d
 // (sensor noise seen through the loop), while the slider's Coulomb-friction limit cycle under
-// AHI starts at 1.7 % (σ = 0.2, 5 Hz) and grows to 15 % (σ = 0.8, 9 Hz); A_min = 1 % of f_d,
+// AHI starts at 1.5 % (σ = 0.19, 4.7 Hz) and grows to 14 % (σ = 0.8, 9 Hz); A_min = 1 % of f_d,
 // a fifth of the default settling band, sits between. detrend_s = 0.25 s passes oscillations
 // above about 2 Hz into r (fully from 4 Hz, the average's first null) and keeps the suites'
 // disturbances (sine surface 0.5 Hz, k_e 0.25 Hz, moving support 0.1 Hz) in the slow part, of
-// which r keeps less than 2 %. The error envelope max|Δf| per segment and whether the end
+// which r keeps under 3 %. The error envelope max|Δf| per segment and whether the end
 // segment stayed inside the settling band are reported as evidence, not judged: a tracked
 // disturbance legitimately leaves the band (HI on the sine surface) or grows along the path
 // (HI on the tape as the roller nears the moving support).
