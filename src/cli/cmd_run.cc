@@ -57,11 +57,9 @@ int DoRun(const RunArgs& a) {
     }
     // A completed run that does not settle is a result, not a failure (exit 0), but never a
     // quiet one: one line on stderr, even with --quiet.
-    const auto& stab = r.metrics["stability"];
-    if (r.outcome == Outcome::kCompleted && stab["verdict"] != "settled")
+    if (r.outcome == Outcome::kCompleted && r.stability.verdict != Verdict::kSettled)
       std::fprintf(stderr, "forcebench: run %s is %s: %s\n", s.name.c_str(),
-                   stab["verdict"].get<std::string>().c_str(),
-                   stab["reason"].get<std::string>().c_str());
+                   VerdictName(r.stability.verdict), r.stability.reason.c_str());
     rows.push_back(SummaryRowFrom(s, r.metrics));
   }
   PrintSummary(rows, stdout);
