@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace fb {
@@ -30,6 +32,10 @@ struct ControlOutput {
   double z_c_m = 0.0;  // commanded tool position, world z [m]
   ControlStatus status = ControlStatus::kOk;
 };
+
+// Values a controller reports in metrics.json beside its parameters (numbers or flags), e.g.
+// the σ used and the bound it is judged against.
+using DerivedValues = std::map<std::string, std::variant<double, bool>>;
 
 // Lifecycle: construct from validated parameters -> Reset() -> Update() once per tick.
 // Update() allocates nothing and never throws.

@@ -36,9 +36,10 @@ std::string CheckSigmaBound(const std::string& key, double sigma, const Impedanc
   return os.str();
 }
 
-std::map<std::string, double> ImpedanceDerived(const ImpedanceParams& p, double period_s) {
+DerivedValues ImpedanceDerived(const ImpedanceParams& p, double period_s) {
   return {{"sigma_bound", SigmaStabilityBound(p.m_d_kg, p.b_d_N_s_per_m, period_s)},
-          {"b_d_T_over_m_d", p.b_d_N_s_per_m * period_s / p.m_d_kg}};
+          {"b_d_T_over_m_d", p.b_d_N_s_per_m * period_s / p.m_d_kg},
+          {"allow_unstable", p.allow_unstable}};
 }
 
 ImpedanceController::ImpedanceController(const ImpedanceParams& p, double period_s)

@@ -48,8 +48,8 @@ std::string CheckImpedance(const ImpedanceParams& p, double period_s);
 std::string CheckSigmaBound(const std::string& key, double sigma, const ImpedanceParams& p,
                             double period_s);
 
-// Values metrics.json reports beside the parameters: the eq. 42 bound and b_d T / m_d.
-std::map<std::string, double> ImpedanceDerived(const ImpedanceParams& p, double period_s);
+// allow_unstable, the eq. 42 bound and b_d T / m_d.
+DerivedValues ImpedanceDerived(const ImpedanceParams& p, double period_s);
 
 // Mutable state of the law; Reset() reassigns it whole.
 struct ImpedanceState {

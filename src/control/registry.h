@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "control/controller.h"
@@ -18,8 +19,9 @@ namespace fb {
 struct ControllerEntry {
   SectionType section;  // name (scenario /control/controller/type), summary, table, bind, check
   std::function<std::unique_ptr<Controller>(const std::any& params, double period_s)> make;
-  // Quantities reported beside the values used, e.g. the eq. 42 bound "sigma_bound".
-  std::function<std::map<std::string, double>(const std::any& params, double period_s)> derived;
+  // Reported in metrics.json's controller block: the values used that decide stability and
+  // what they are judged against, e.g. "sigma", "allow_unstable", the eq. 42 "sigma_bound".
+  std::function<DerivedValues(const std::any& params, double period_s)> derived;
 
   const std::string& name() const { return section.name; }
 };
@@ -28,7 +30,7 @@ struct ControllerEntry {
 template <class C, class P>
 ControllerEntry ControllerRow(std::string name, std::string summary,
                               std::string (*check)(const P&, const SectionContext&),
-                              std::map<std::string, double> (*derived)(const P&, double)) {
+                              DerivedValues (*derived)(const P&, double)) {
   ControllerEntry e;
   e.section = SectionOf<P>(std::move(name), std::move(summary), check);
   e.make = [](const std::any& p, double period_s) -> std::unique_ptr<Controller> {

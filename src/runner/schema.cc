@@ -1,7 +1,7 @@
 #include "runner/schema.h"
 
 #include "control/registry.h"
-#include "metrics/force_metrics.h"
+#include "metrics/metrics_params.h"
 #include "plant/registry.h"
 #include "record/outputs.h"
 #include "sensing/sensor_model.h"
