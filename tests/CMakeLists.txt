@@ -1,19 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every tests/*_test.cc is one test binary; gtest_discover_tests lists each case in ctest.
+# Every tests/*_test.cc is one test binary; gtest_discover_tests lists each case in ctest, which
+# then runs each case in its own process. The claims tests simulate whole suites in a shared
+# fixture, so each of them is one ctest: the suite is simulated once per binary.
+set(FB_WHOLE_BINARY_TESTS paper_claims_test arm_sim_claims_test paper_exp_claims_test)
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
                          ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc)
-  target_link_libraries(${name} PRIVATE fb_runner GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE fb_runner fb_gate GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${FB_WARNINGS})
   target_compile_definitions(${name} PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              FB_CLI_PATH="$<TARGET_FILE:forcebench>")
   add_dependencies(${name} forcebench)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(name IN_LIST FB_WHOLE_BINARY_TESTS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  endif()
 endforeach()
 
 # Formatting is part of the tests (STYLE.md: clang-format, Google base, 100 columns).

@@ -27,7 +27,7 @@ void ListScenarios(const std::string& root) {
   if (!fs::is_directory(root)) return;
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
+    if (IsScenarioFileName(e.path().string())) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   for (const std::string& f : files) {
     std::string desc;

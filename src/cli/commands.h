@@ -13,9 +13,16 @@ namespace fb {
 void AddRunCommand(CLI::App& app, int* exit_code);
 void AddValidateCommand(CLI::App& app, int* exit_code);
 void AddListCommand(CLI::App& app, int* exit_code);
+void AddBaselineCommand(CLI::App& app, int* exit_code);
+void AddCheckCommand(CLI::App& app, int* exit_code);
+void AddCompareCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
-// Expands folders into the *.json files below them (sorted); keeps files as given.
+// True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a
+// baseline (*.baseline.json), which live beside the scenarios they check.
+bool IsScenarioFileName(const std::string& path);
+// Expands folders into the scenario files below them (sorted, see IsScenarioFileName); keeps
+// files as given.
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);
 // Loads every scenario of every file with the overrides; throws InputError on the first error.
 // only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error. Each

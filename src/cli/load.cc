@@ -8,6 +8,15 @@
 
 namespace fb {
 
+bool IsScenarioFileName(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string name = p.filename().string();
+  const std::string suffix = ".baseline.json";
+  const bool baseline = name.size() > suffix.size() &&
+                        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return p.extension() == ".json" && name != "claims.json" && !baseline;
+}
+
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   std::vector<std::string> out;
@@ -15,7 +24,7 @@ std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& arg
     if (fs::is_directory(a)) {
       std::vector<std::string> files;
       for (const auto& e : fs::recursive_directory_iterator(a))
-        if (e.path().extension() == ".json") files.push_back(e.path().string());
+        if (IsScenarioFileName(e.path().string())) files.push_back(e.path().string());
       std::sort(files.begin(), files.end());
       if (files.empty()) throw InputError(a + ": the folder holds no .json scenario");
       out.insert(out.end(), files.begin(), files.end());

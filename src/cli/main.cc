@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   fb::AddRunCommand(app, &exit_code);
   fb::AddValidateCommand(app, &exit_code);
   fb::AddListCommand(app, &exit_code);
+  fb::AddBaselineCommand(app, &exit_code);
+  fb::AddCheckCommand(app, &exit_code);
+  fb::AddCompareCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,98 @@
+// forcebench baseline RESULTS... -o FILE : record the outcome and chosen metrics of runs, with
+// a tolerance policy, as the reference a later check compares with.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+#include "gate/baseline.h"
+#include "scenario/json_strict.h"
+
+namespace fb {
+namespace {
+
+struct BaselineArgs {
+  std::vector<std::string> results, metrics, only;
+  std::string out, description;
+  bool update = false;
+};
+
+int DoBaseline(const BaselineArgs& a) {
+  const bool exists = std::filesystem::exists(a.out);
+  if (exists && !a.update)
+    throw InputError(a.out + ": exists; pass --update to refresh the baseline on purpose");
+  gate::RunSet runs;
+  for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile))
+    if (gate::MatchesAny(name, a.only)) runs[name] = doc;
+  if (runs.empty()) throw InputError("baseline: no run matches the given patterns");
+  for (const std::string& m : a.metrics) gate::CheckGatedPointer(m, "--metric", m);
+
+  nlohmann::json tolerances = gate::DefaultTolerancesJson();
+  std::string description = gate::DefaultBaselineDescription();
+  std::vector<std::string> pointers =
+      a.metrics.empty() ? gate::DefaultBaselineMetrics() : a.metrics;
+  nlohmann::json old_doc;
+  gate::Baseline before;
+  if (exists) {
+    old_doc = LoadStrictJsonFile(a.out);
+    before = gate::ParseBaseline(old_doc, a.out);
+    tolerances = old_doc["tolerances"];
+    description = before.description;
+    if (a.metrics.empty()) {
+      std::set<std::string> kept;
+      for (const auto& [name, r] : before.runs)
+        for (const auto& [ptr, v] : r.metrics) kept.insert(ptr);
+      pointers.assign(kept.begin(), kept.end());
+    }
+  }
+  if (!a.description.empty()) description = a.description;
+  nlohmann::json doc = gate::MakeBaseline(runs, pointers, tolerances, description);
+  // With --only, the runs not selected keep their recorded values.
+  if (exists && !a.only.empty())
+    for (const auto& [name, r] : old_doc["runs"].items())
+      if (!doc["runs"].contains(name)) doc["runs"][name] = r;
+  const gate::Baseline after = gate::ParseBaseline(doc, a.out);  // checks what is written
+
+  if (exists) {
+    const std::vector<std::string> diff = gate::DiffBaselines(before, after);
+    for (const std::string& line : diff) std::printf("changed: %s\n", line.c_str());
+    std::printf("%s: %zu runs, %zu changes\n", a.out.c_str(), after.runs.size(), diff.size());
+  } else {
+    std::printf("%s: %zu runs, %zu metrics each\n", a.out.c_str(), after.runs.size(),
+                after.runs.empty() ? 0 : after.runs.begin()->second.metrics.size());
+  }
+  const std::string tmp = a.out + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << doc.dump(2) << "\n";
+    if (!out.flush()) throw InputError(a.out + ": cannot write the baseline");
+  }
+  std::filesystem::rename(tmp, a.out);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddBaselineCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<BaselineArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "baseline", "Record runs' outcomes and metrics, with tolerances, as a baseline file");
+  cmd->add_option("results", args->results, "run folders, or folders of them (results/)")
+      ->required();
+  cmd->add_option("-o,--out", args->out, "the baseline file")->required();
+  cmd->add_option("--metric", args->metrics,
+                  "JSON pointer to record (repeatable; default: overshoot, peak force, RMSE, max "
+                  "error of both forces, mean sigma per window, stability verdict, MuJoCo "
+                  "warning count)");
+  cmd->add_option("--only", args->only, "record only runs matching this shell pattern; repeatable");
+  cmd->add_option("--description", args->description, "the baseline's description");
+  cmd->add_flag("--update", args->update,
+                "refresh an existing baseline, keeping its tolerances and metrics; prints what "
+                "changed");
+  cmd->callback([args, exit_code] { *exit_code = DoBaseline(*args); });
+}
+
+}  // namespace fb

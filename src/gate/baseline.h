@@ -1,0 +1,81 @@
+// Baselines: per run, its outcome and chosen metrics (JSON pointers into metrics.json), with a
+// tolerance policy, and the comparison of a run set against them (SPEC §13).
+//
+// A value passes when |current − baseline| ≤ abs + rel·|baseline| (numpy's isclose rule), so
+// a baseline of 0 with only a relative tolerance admits no change at all. A direction of
+// higher_is_worse (lower_is_worse) lets a change beyond the tolerance the other way pass as
+// "improved".
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gate/results.h"
+#include "gate/verdict.h"
+
+namespace fb::gate {
+
+enum class Direction { kTwoSided, kHigherIsWorse, kLowerIsWorse };
+const char* DirectionName(Direction d);  // two_sided, higher_is_worse, lower_is_worse
+
+struct Tolerance {
+  double abs = 0.0;  // in the metric's unit
+  double rel = 0.0;  // fraction of |baseline|
+  Direction direction = Direction::kTwoSided;
+};
+
+// The policy: a default, per-metric policies, and per-run overrides of single fields.
+struct TolerancePolicy {
+  Tolerance fallback;
+  std::map<std::string, Tolerance> metrics;             // pointer -> policy
+  std::map<std::string, nlohmann::json> run_overrides;  // run -> {pointer: {abs?, rel?, ...}}
+  Tolerance For(const std::string& run, const std::string& pointer) const;
+};
+
+struct BaselineRun {
+  std::string outcome;                            // /outcome/status
+  std::map<std::string, nlohmann::json> metrics;  // pointer -> number, string or null
+};
+
+struct Baseline {
+  std::string source;  // the file, for messages
+  std::string description;
+  TolerancePolicy tolerances;
+  std::map<std::string, BaselineRun> runs;
+};
+
+// Parses a baseline document; throws InputError "<source>: <pointer>: ..." on anything
+// unknown, missing, mistyped or under /timing or /context.
+Baseline ParseBaseline(const nlohmann::json& doc, const std::string& source);
+
+// The metrics a new baseline records, and the policy it starts with (documented in the file).
+std::vector<std::string> DefaultBaselineMetrics();
+nlohmann::json DefaultTolerancesJson();
+std::string DefaultBaselineDescription();
+
+// A baseline document for runs: each run's outcome and those of pointers it holds (a pointer
+// a document lacks, such as /stability/verdict before metrics schema 2, is left out), the
+// context of the first run, and tolerances (a "tolerances" object as in the file).
+nlohmann::json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
+                            const nlohmann::json& tolerances, const std::string& description);
+
+// What changed between two baselines, one line per run or value, for --update.
+std::vector<std::string> DiffBaselines(const Baseline& before, const Baseline& after);
+
+// Compares runs against the baseline: per baseline run its outcome and every metric; a run
+// missing from runs is one failing row. only: shell patterns on run names; when not empty,
+// only matching runs of the baseline are considered. Runs the baseline lacks: NewRuns.
+std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs,
+                                           const std::vector<std::string>& only = {});
+
+// The runs (matching only) that none of the baselines holds, as rows of verdict kNew.
+std::vector<BaselineRow> NewRuns(const std::vector<Baseline>& baselines, const RunSet& runs,
+                                 const std::vector<std::string>& only = {});
+
+// Shell-pattern match on run names (fnmatch); an empty list matches everything.
+bool MatchesAny(const std::string& name, const std::vector<std::string>& patterns);
+
+}  // namespace fb::gate

@@ -1,0 +1,297 @@
+#include "gate/report.h"
+
+#include <algorithm>
+#include <map>
+
+namespace fb::gate {
+namespace {
+
+using Table = std::vector<std::vector<std::string>>;
+
+void PrintAligned(const Table& t, std::FILE* out) {
+  std::vector<size_t> w;
+  for (const auto& row : t)
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (w.size() <= i) w.push_back(0);
+      w[i] = std::max(w[i], row[i].size());
+    }
+  for (const auto& row : t) {
+    std::string line;
+    for (size_t i = 0; i < row.size(); ++i) {
+      std::string cell = row[i];
+      if (i + 1 < row.size()) cell.resize(w[i], ' ');
+      line += (i ? "  " : "") + cell;
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    std::fprintf(out, "%s\n", line.c_str());
+  }
+}
+
+std::string Xml(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string Md(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+bool Skipped(Verdict v, bool strict) {
+  return v == Verdict::kExpectedFail || (v == Verdict::kNew && !strict);
+}
+
+std::string BaselineMessage(const BaselineRow& b) {
+  std::string m = b.run + " " + b.metric + ": baseline " + b.baseline + ", current " + b.current;
+  if (!b.delta.empty()) m += ", delta " + b.delta + ", allowed " + b.allowed;
+  if (!b.note.empty()) m += " (" + b.note + ")";
+  return m;
+}
+
+std::string ClaimMessage(const ClaimRow& c) {
+  std::string m = c.id + ": " + c.text + ": " + c.expr + " -> " + c.values;
+  if (!c.note.empty()) m += " (" + c.note + ")";
+  return m;
+}
+
+const char* CssClass(Verdict v, bool strict) {
+  if (IsFailure(v, strict)) return "fail";
+  if (v == Verdict::kPass) return "pass";
+  return "other";
+}
+
+}  // namespace
+
+std::string SummaryLine(const CheckReport& r) {
+  const Counts c = r.Count();
+  return std::to_string(c.passed) + " passed, " + std::to_string(c.failed) + " failed";
+}
+
+std::string DetailLine(const CheckReport& r) {
+  const Counts c = r.Count();
+  std::vector<std::string> parts;
+  auto add = [&](int n, const char* one, const char* many) {
+    if (n > 0) parts.push_back(std::to_string(n) + " " + (n == 1 ? one : many));
+  };
+  add(c.expected_failures, "expected failure", "expected failures");
+  add(c.unexpected_passes, "unexpected pass (expected-to-fail claim holds)",
+      "unexpected passes (expected-to-fail claims hold)");
+  add(c.improved, "improved beyond tolerance", "improved beyond tolerance");
+  add(c.fresh, r.strict ? "new run (fails with --strict)" : "new run not in the baseline",
+      r.strict ? "new runs (fail with --strict)" : "new runs not in the baseline");
+  std::string s;
+  for (const std::string& p : parts) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+
+void PrintTable(const CheckReport& r, std::FILE* out, bool only_problems) {
+  std::map<std::string, Table> by_source;
+  std::vector<std::string> order;
+  for (const BaselineRow& b : r.baseline) {
+    if (only_problems && b.verdict == Verdict::kPass) continue;
+    if (!by_source.count(b.source)) {
+      order.push_back(b.source);
+      by_source[b.source].push_back({"run", "metric", "baseline", "current", "delta", "delta%",
+                                     "allowed", "verdict", "note"});
+    }
+    by_source[b.source].push_back({b.run, b.metric, b.baseline, b.current, b.delta, b.delta_pct,
+                                   b.allowed, VerdictName(b.verdict), b.note});
+  }
+  for (const std::string& s : order) {
+    std::fprintf(out, "baseline %s\n", s.c_str());
+    PrintAligned(by_source[s], out);
+    std::fprintf(out, "\n");
+  }
+  by_source.clear();
+  order.clear();
+  for (const ClaimRow& c : r.claims) {
+    if (only_problems && c.verdict == Verdict::kPass) continue;
+    if (!by_source.count(c.source)) {
+      order.push_back(c.source);
+      by_source[c.source].push_back({"claim", "verdict", "values", "statement", "note"});
+    }
+    by_source[c.source].push_back({c.id, VerdictName(c.verdict), c.values, c.text, c.note});
+  }
+  for (const std::string& s : order) {
+    std::fprintf(out, "claims %s\n", s.c_str());
+    PrintAligned(by_source[s], out);
+    std::fprintf(out, "\n");
+  }
+  const std::string detail = DetailLine(r);
+  if (!detail.empty()) std::fprintf(out, "%s\n", detail.c_str());
+  std::fprintf(out, "%s\n", SummaryLine(r).c_str());
+}
+
+std::string JUnitXml(const CheckReport& r) {
+  struct Suite {
+    int tests = 0, failures = 0, skipped = 0;
+    std::string cases;
+  };
+  std::map<std::string, Suite> suites;
+  std::vector<std::string> order;
+  auto suite = [&](const std::string& name) -> Suite& {
+    if (!suites.count(name)) order.push_back(name);
+    return suites[name];
+  };
+  auto add = [&](Suite& s, const std::string& cls, const std::string& name, Verdict v,
+                 const std::string& message) {
+    ++s.tests;
+    s.cases += "    <testcase classname=\"" + Xml(cls) + "\" name=\"" + Xml(name) + "\"";
+    if (IsFailure(v, r.strict)) {
+      ++s.failures;
+      s.cases += ">\n      <failure message=\"" + Xml(message) + "\">" + Xml(message) +
+                 "</failure>\n    </testcase>\n";
+    } else if (Skipped(v, r.strict)) {
+      ++s.skipped;
+      s.cases += ">\n      <skipped message=\"" + Xml(message) + "\"/>\n    </testcase>\n";
+    } else {
+      s.cases += "/>\n";
+    }
+  };
+  for (const BaselineRow& b : r.baseline)
+    add(suite("baseline " + b.source), b.run, b.metric, b.verdict, BaselineMessage(b));
+  for (const ClaimRow& c : r.claims)
+    add(suite("claims " + c.source), c.source, c.id, c.verdict, ClaimMessage(c));
+  int tests = 0, failures = 0, skipped = 0;
+  for (const auto& [n, s] : suites) {
+    tests += s.tests;
+    failures += s.failures;
+    skipped += s.skipped;
+  }
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<testsuites name=\"forcebench check\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
+       std::to_string(failures) + "\" skipped=\"" + std::to_string(skipped) + "\" errors=\"0\">\n";
+  for (const std::string& n : order) {
+    const Suite& s = suites[n];
+    x += "  <testsuite name=\"" + Xml(n) + "\" tests=\"" + std::to_string(s.tests) +
+         "\" failures=\"" + std::to_string(s.failures) + "\" skipped=\"" +
+         std::to_string(s.skipped) + "\" errors=\"0\">\n" + s.cases + "  </testsuite>\n";
+  }
+  x += "</testsuites>\n";
+  return x;
+}
+
+std::string Markdown(const CheckReport& r) {
+  const Counts c = r.Count();
+  std::string m = std::string("## forcebench check: ") + (c.failed ? "FAILED" : "passed") + " — " +
+                  SummaryLine(r) + "\n\n";
+  const std::string detail = DetailLine(r);
+  if (!detail.empty()) m += detail + ".\n\n";
+  if (!r.claims.empty()) {
+    m +=
+        "### Claims\n\n| verdict | claim | values | statement | section |\n|---|---|---|---|---|\n";
+    for (const ClaimRow& cl : r.claims)
+      m += "| " + std::string(VerdictName(cl.verdict)) + " | " + Md(cl.id) + " | `" +
+           Md(cl.values) + "` | " + Md(cl.text) + (cl.note.empty() ? "" : " — " + Md(cl.note)) +
+           " | " + Md(cl.section) + " |\n";
+    m += "\n";
+  }
+  std::string rows;
+  int shown = 0;
+  for (const BaselineRow& b : r.baseline) {
+    if (b.verdict == Verdict::kPass) continue;
+    ++shown;
+    rows += "| " + std::string(VerdictName(b.verdict)) + " | " + Md(b.run) + " | `" + Md(b.metric) +
+            "` | " + Md(b.baseline) + " | " + Md(b.current) + " | " + Md(b.delta) + " | " +
+            Md(b.delta_pct) + " | " + Md(b.allowed) + " | " + Md(b.note) + " |\n";
+  }
+  m += "### Baseline\n\n";
+  const int total = static_cast<int>(r.baseline.size());
+  if (shown == 0) {
+    m += "All " + std::to_string(total) + " baseline values within tolerance.\n";
+  } else {
+    m += std::to_string(shown) + " of " + std::to_string(total) +
+         " baseline values are not a plain pass:\n\n"
+         "| verdict | run | metric | baseline | current | Δ | Δ % | allowed | note |\n"
+         "|---|---|---|---|---|---|---|---|---|\n" +
+         rows;
+  }
+  return m;
+}
+
+std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
+                 const std::vector<HtmlImage>& contact_sheets) {
+  const Counts c = r.Count();
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+      "<title>forcebench check</title>\n<style>\n"
+      "body{font-family:system-ui,sans-serif;margin:24px;color:#222;max-width:1400px}\n"
+      "h1{font-size:22px}h2{font-size:18px;margin-top:28px}\n"
+      ".verdict{font-size:20px;padding:10px 14px;border-radius:6px;display:inline-block}\n"
+      ".ok{background:#e3f4e3;color:#185c18}.bad{background:#fbe3e3;color:#8a1616}\n"
+      "table{border-collapse:collapse;font-size:13px;margin:8px 0}\n"
+      "th,td{border:1px solid #ccc;padding:3px 7px;text-align:left;vertical-align:top}\n"
+      "th{background:#f0f0f0}td.num{text-align:right;font-family:monospace}\n"
+      "code{font-size:12px}\n"
+      "tr.fail td{background:#fbe3e3}tr.other td{background:#fff6d9}\n"
+      ".v{font-weight:bold}tr.pass .v{color:#185c18}tr.fail .v{color:#8a1616}\n"
+      "figure{display:inline-block;margin:8px}figure img{max-width:640px;border:1px solid #ddd}\n"
+      "</style></head><body>\n<h1>forcebench check</h1>\n";
+  h += std::string("<p class=\"verdict ") + (c.failed ? "bad" : "ok") + "\">" +
+       (c.failed ? "FAILED: " : "passed: ") + Xml(SummaryLine(r)) + "</p>\n";
+  const std::string detail = DetailLine(r);
+  if (!detail.empty()) h += "<p>" + Xml(detail) + ".</p>\n";
+  h += "<p>Baselines: ";
+  for (const std::string& s : r.baseline_sources) h += "<code>" + Xml(s) + "</code> ";
+  h += "<br>Claims: ";
+  for (const std::string& s : r.claims_sources) h += "<code>" + Xml(s) + "</code> ";
+  h += "</p>\n";
+  if (!r.claims.empty()) {
+    h += "<h2>Claims</h2>\n<table><tr><th>verdict</th><th>claim</th><th>statement</th>"
+         "<th>values</th><th>section</th><th>note</th></tr>\n";
+    for (const ClaimRow& cl : r.claims)
+      h += std::string("<tr class=\"") + CssClass(cl.verdict, r.strict) + "\"><td class=\"v\">" +
+           VerdictName(cl.verdict) + "</td><td><code>" + Xml(cl.id) + "</code></td><td>" +
+           Xml(cl.text) + "</td><td><code>" + Xml(cl.values) + "</code></td><td>" +
+           Xml(cl.section) + "</td><td>" + Xml(cl.note) + "</td></tr>\n";
+    h += "</table>\n";
+  }
+  if (!figures.empty()) {
+    h += "<h2>Force and σ</h2>\n";
+    for (const HtmlImage& f : figures)
+      h += "<figure><img src=\"" + Xml(f.src) + "\" alt=\"" + Xml(f.title) + "\"><figcaption>" +
+           Xml(f.title) + "</figcaption></figure>\n";
+  }
+  if (!contact_sheets.empty()) {
+    h += "<h2>Rendered frames</h2>\n";
+    for (const HtmlImage& f : contact_sheets)
+      h += "<figure><img src=\"" + Xml(f.src) + "\" alt=\"" + Xml(f.title) + "\"><figcaption>" +
+           Xml(f.title) + "</figcaption></figure>\n";
+  }
+  if (!r.baseline.empty()) {
+    h += "<h2>Baseline: every run × metric</h2>\n<table><tr><th>verdict</th><th>run</th>"
+         "<th>metric</th><th>baseline</th><th>current</th><th>Δ</th><th>Δ %</th>"
+         "<th>allowed</th><th>note</th></tr>\n";
+    for (const BaselineRow& b : r.baseline)
+      h += std::string("<tr class=\"") + CssClass(b.verdict, r.strict) + "\"><td class=\"v\">" +
+           VerdictName(b.verdict) + "</td><td>" + Xml(b.run) + "</td><td><code>" + Xml(b.metric) +
+           "</code></td><td class=\"num\">" + Xml(b.baseline) + "</td><td class=\"num\">" +
+           Xml(b.current) + "</td><td class=\"num\">" + Xml(b.delta) + "</td><td class=\"num\">" +
+           Xml(b.delta_pct) + "</td><td class=\"num\">" + Xml(b.allowed) + "</td><td>" +
+           Xml(b.note) + "</td></tr>\n";
+    h += "</table>\n";
+  }
+  h += "</body></html>\n";
+  return h;
+}
+
+}  // namespace fb::gate
