@@ -1,7 +1,12 @@
 #include "support/suite.h"
 
+#include <gtest/gtest.h>
+
+#include <cstdio>
 #include <stdexcept>
 
+#include "gate/report.h"
+#include "scenario/json_strict.h"
 #include "support/test_support.h"
 
 namespace fb::test {
@@ -25,6 +30,30 @@ double Metric(const RunResult& r, const std::string& pointer) {
   const auto& j = r.metrics.at(nlohmann::ordered_json::json_pointer(pointer));
   if (!j.is_number()) throw std::runtime_error(r.name + pointer + " is not a number");
   return j.get<double>();
+}
+
+gate::RunSet ToRunSet(const std::map<std::string, RunResult>& runs) {
+  gate::RunSet out;
+  for (const auto& [name, r] : runs)
+    gate::AddRun(out, nlohmann::json::parse(r.metrics.dump()), "run " + name);
+  return out;
+}
+
+std::vector<gate::ClaimRow> ExpectClaimsHold(const std::string& claims_file,
+                                             const gate::RunSet& runs) {
+  const std::string path = SourceDir() + "/" + claims_file;
+  const gate::Claims claims = gate::ParseClaims(LoadStrictJsonFile(path), claims_file);
+  gate::CheckReport report;
+  report.claims_sources = {claims_file};
+  report.claims = gate::EvaluateClaims(claims, runs);
+  gate::PrintTable(report, stdout);
+  std::fflush(stdout);
+  for (const gate::ClaimRow& r : report.claims) {
+    EXPECT_NE(r.verdict, gate::Verdict::kFail) << r.id << ": " << r.text << ": " << r.values;
+    EXPECT_NE(r.verdict, gate::Verdict::kUnexpectedPass)
+        << r.id << " holds (" << r.values << "): remove its expected_to_fail mark";
+  }
+  return report.claims;
 }
 
 }  // namespace fb::test

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gate/claims.h"
 #include "runner/run.h"
 #include "scenario/scenario.h"
 
@@ -20,5 +21,14 @@ std::map<std::string, RunResult> RunAll(const std::vector<Scenario>& scenarios);
 
 // A number inside metrics.json by JSON pointer, e.g. "/force_true/contact/overshoot_pct".
 double Metric(const RunResult& r, const std::string& pointer);
+
+// The metrics of in-memory runs, as the regression gate reads them.
+gate::RunSet ToRunSet(const std::map<std::string, RunResult>& runs);
+
+// Evaluates a claims file (relative to the source tree) on runs and prints the claims table.
+// Adds a test failure for every claim not marked expected-to-fail that fails, and for every
+// expected-to-fail claim that holds (its mark is stale); returns the rows.
+std::vector<gate::ClaimRow> ExpectClaimsHold(const std::string& claims_file,
+                                             const gate::RunSet& runs);
 
 }  // namespace fb::test
