@@ -31,3 +31,9 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT}
                    -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 endif()
+
+# The regression gate forcebench runs on itself: the three suites against the committed
+# baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
+add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>
+                           ${CMAKE_BINARY_DIR}/gate)
+set_tests_properties(gate PROPERTIES TIMEOUT 900)
