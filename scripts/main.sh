@@ -13,7 +13,7 @@ echo "== the same suite on the 2-DOF arm =="
 build/forcebench run scenarios/arm-sim/ --out results
 echo
 echo "== arm vs slider (true force) =="
-python3 scripts/compare_runs.py results sim-arm- sim-slider-
+build/forcebench compare results results --prefix sim-arm- sim-slider-
 echo
 echo "== paper experiment suite (paper §V): the arm on the steel tape, f_d = 3 N, 50 s each =="
 build/forcebench run scenarios/paper-exp/ --out results

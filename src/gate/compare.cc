@@ -14,8 +14,13 @@ std::string Label(const std::string& pointer) {
   return "`" + pointer + "`";
 }
 
+// 4 significant digits: a side-by-side view, not the gate's exact numbers.
+std::string Text(const MetricValue& v) {
+  return v.kind == MetricValue::kNumber ? NumberText(v.number, 4) : ValueText(v);
+}
+
 std::string Cell(const MetricValue& a, const MetricValue& b) {
-  std::string s = ValueText(a) + " / " + ValueText(b);
+  std::string s = Text(a) + " / " + Text(b);
   if (a.kind == MetricValue::kNumber && b.kind == MetricValue::kNumber) {
     const double d = a.number - b.number;
     s += " (" + std::string(d > 0 ? "+" : "") + NumberText(d, 3);
