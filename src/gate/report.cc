@@ -228,6 +228,44 @@ std::string Markdown(const CheckReport& r) {
   return m;
 }
 
+namespace {
+
+std::string HtmlBaselineRows(const std::vector<const BaselineRow*>& rows, bool strict) {
+  std::string h =
+      "<table><tr><th>verdict</th><th>run</th><th>metric</th><th>baseline</th><th>current</th>"
+      "<th>Δ</th><th>Δ %</th><th>allowed</th><th>note</th></tr>\n";
+  for (const BaselineRow* b : rows)
+    h += std::string("<tr class=\"") + CssClass(b->verdict, strict) + "\"><td class=\"v\">" +
+         VerdictName(b->verdict) + "</td><td class=\"run\">" + Xml(b->run) + "</td><td><code>" +
+         Xml(b->metric) + "</code></td><td class=\"num\">" + Xml(b->baseline) +
+         "</td><td class=\"num\">" + Xml(b->current) + "</td><td class=\"num\">" + Xml(b->delta) +
+         "</td><td class=\"num\">" + Xml(b->delta_pct) + "</td><td class=\"num\">" +
+         Xml(b->allowed) + "</td><td>" + Xml(b->note) + "</td></tr>\n";
+  return h + "</table>\n";
+}
+
+std::string HtmlClaimRows(const std::vector<const ClaimRow*>& rows, bool strict) {
+  std::string h =
+      "<table><tr><th>verdict</th><th>claim</th><th>statement</th><th>values</th>"
+      "<th>section</th><th>note</th></tr>\n";
+  for (const ClaimRow* c : rows)
+    h += std::string("<tr class=\"") + CssClass(c->verdict, strict) + "\"><td class=\"v\">" +
+         VerdictName(c->verdict) + "</td><td><code>" + Xml(c->id) + "</code></td><td>" +
+         Xml(c->text) + "</td><td><code>" + Xml(c->values) + "</code></td><td>" + Xml(c->section) +
+         "</td><td>" + Xml(c->note) + "</td></tr>\n";
+  return h + "</table>\n";
+}
+
+std::string HtmlImages(const std::vector<HtmlImage>& images) {
+  std::string h;
+  for (const HtmlImage& f : images)
+    h += "<figure><img src=\"" + Xml(f.src) + "\" alt=\"" + Xml(f.title) + "\"><figcaption>" +
+         Xml(f.title) + "</figcaption></figure>\n";
+  return h;
+}
+
+}  // namespace
+
 std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
                  const std::vector<HtmlImage>& contact_sheets) {
   const Counts c = r.Count();
@@ -241,10 +279,11 @@ std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
       "table{border-collapse:collapse;font-size:13px;margin:8px 0}\n"
       "th,td{border:1px solid #ccc;padding:3px 7px;text-align:left;vertical-align:top}\n"
       "th{background:#f0f0f0}td.num{text-align:right;font-family:monospace}\n"
-      "code{font-size:12px}\n"
+      "td.num,td.run{white-space:nowrap}\n"
+      "code{font-size:12px}summary{cursor:pointer;font-size:15px;margin:6px 0}\n"
       "tr.fail td{background:#fbe3e3}tr.other td{background:#fff6d9}\n"
       ".v{font-weight:bold}tr.pass .v{color:#185c18}tr.fail .v{color:#8a1616}\n"
-      "figure{display:inline-block;margin:8px}figure img{max-width:640px;border:1px solid #ddd}\n"
+      "figure{display:inline-block;margin:8px}figure img{width:620px;border:1px solid #ddd}\n"
       "</style></head><body>\n<h1>forcebench check</h1>\n";
   h += std::string("<p class=\"verdict ") + (c.failed ? "bad" : "ok") + "\">" +
        (c.failed ? "FAILED: " : "passed: ") + Xml(SummaryLine(r)) + "</p>\n";
@@ -255,40 +294,47 @@ std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
   h += "<br>Claims: ";
   for (const std::string& s : r.claims_sources) h += "<code>" + Xml(s) + "</code> ";
   h += "</p>\n";
-  if (!r.claims.empty()) {
-    h += "<h2>Claims</h2>\n<table><tr><th>verdict</th><th>claim</th><th>statement</th>"
-         "<th>values</th><th>section</th><th>note</th></tr>\n";
+
+  // What needs a reviewer's attention first: failures, then improvements, new runs, XPASS.
+  std::vector<const BaselineRow*> attention_b;
+  std::vector<const ClaimRow*> attention_c;
+  for (const BaselineRow& b : r.baseline)
+    if (b.verdict != Verdict::kPass) attention_b.push_back(&b);
+  for (const ClaimRow& cl : r.claims)
+    if (cl.verdict == Verdict::kFail || cl.verdict == Verdict::kUnexpectedPass)
+      attention_c.push_back(&cl);
+  if (!attention_b.empty() || !attention_c.empty()) {
+    h += "<h2>Needs attention</h2>\n";
+    if (!attention_c.empty()) h += HtmlClaimRows(attention_c, r.strict);
+    if (!attention_b.empty()) h += HtmlBaselineRows(attention_b, r.strict);
+  }
+
+  for (const std::string& src : r.claims_sources) {
+    std::vector<const ClaimRow*> rows;
     for (const ClaimRow& cl : r.claims)
-      h += std::string("<tr class=\"") + CssClass(cl.verdict, r.strict) + "\"><td class=\"v\">" +
-           VerdictName(cl.verdict) + "</td><td><code>" + Xml(cl.id) + "</code></td><td>" +
-           Xml(cl.text) + "</td><td><code>" + Xml(cl.values) + "</code></td><td>" +
-           Xml(cl.section) + "</td><td>" + Xml(cl.note) + "</td></tr>\n";
-    h += "</table>\n";
+      if (cl.source == src) rows.push_back(&cl);
+    h += "<h2>Claims <code>" + Xml(src) + "</code> (" + std::to_string(rows.size()) + ")</h2>\n" +
+         HtmlClaimRows(rows, r.strict);
   }
-  if (!figures.empty()) {
-    h += "<h2>Force and σ</h2>\n";
-    for (const HtmlImage& f : figures)
-      h += "<figure><img src=\"" + Xml(f.src) + "\" alt=\"" + Xml(f.title) + "\"><figcaption>" +
-           Xml(f.title) + "</figcaption></figure>\n";
-  }
-  if (!contact_sheets.empty()) {
-    h += "<h2>Rendered frames</h2>\n";
-    for (const HtmlImage& f : contact_sheets)
-      h += "<figure><img src=\"" + Xml(f.src) + "\" alt=\"" + Xml(f.title) + "\"><figcaption>" +
-           Xml(f.title) + "</figcaption></figure>\n";
-  }
-  if (!r.baseline.empty()) {
-    h += "<h2>Baseline: every run × metric</h2>\n<table><tr><th>verdict</th><th>run</th>"
-         "<th>metric</th><th>baseline</th><th>current</th><th>Δ</th><th>Δ %</th>"
-         "<th>allowed</th><th>note</th></tr>\n";
+  if (!figures.empty()) h += "<h2>Force and σ</h2>\n" + HtmlImages(figures);
+  if (!contact_sheets.empty()) h += "<h2>Rendered frames</h2>\n" + HtmlImages(contact_sheets);
+  std::vector<std::string> sources = r.baseline_sources;
+  for (const BaselineRow& b : r.baseline)
+    if (std::find(sources.begin(), sources.end(), b.source) == sources.end())
+      sources.push_back(b.source);
+  for (const std::string& src : sources) {
+    std::vector<const BaselineRow*> rows;
+    int failed = 0;
     for (const BaselineRow& b : r.baseline)
-      h += std::string("<tr class=\"") + CssClass(b.verdict, r.strict) + "\"><td class=\"v\">" +
-           VerdictName(b.verdict) + "</td><td>" + Xml(b.run) + "</td><td><code>" + Xml(b.metric) +
-           "</code></td><td class=\"num\">" + Xml(b.baseline) + "</td><td class=\"num\">" +
-           Xml(b.current) + "</td><td class=\"num\">" + Xml(b.delta) + "</td><td class=\"num\">" +
-           Xml(b.delta_pct) + "</td><td class=\"num\">" + Xml(b.allowed) + "</td><td>" +
-           Xml(b.note) + "</td></tr>\n";
-    h += "</table>\n";
+      if (b.source == src) {
+        rows.push_back(&b);
+        failed += IsFailure(b.verdict, r.strict);
+      }
+    if (rows.empty()) continue;
+    h += "<h2>Baseline <code>" + Xml(src) +
+         "</code></h2>\n<details><summary>every run × metric: " + std::to_string(rows.size()) +
+         " rows, " + std::to_string(failed) + " failed</summary>\n" +
+         HtmlBaselineRows(rows, r.strict) + "</details>\n";
   }
   h += "</body></html>\n";
   return h;
