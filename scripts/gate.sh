@@ -23,18 +23,21 @@ for s in "${suites[@]}"; do
 done
 echo "gate: 45 runs in $(( $(date +%s) - t0 )) s"
 
-# The plots are for the reviewer, not part of the verdict: skipped without matplotlib.
+# The plots are for the reviewer, not part of the verdict: skipped without matplotlib. Debian's
+# python3 (which has python3-matplotlib) even when another python3 comes first on PATH.
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
 figures=()
 plot() {  # OUT_NAME TITLE PATTERN [plot_runs.py options]
   local name=$1 title=$2 pattern=$3
   shift 3
   # shellcheck disable=SC2086
-  if python3 scripts/plot_runs.py "$out/report/$name.png" $out/results/$pattern --title "$title" \
+  if "$py" scripts/plot_runs.py "$out/report/$name.png" $out/results/$pattern --title "$title" \
       "$@" 2>/dev/null; then
     figures+=(--figure "$out/report/$name.png")
   fi
 }
-if python3 -c "import matplotlib" 2>/dev/null; then
+if "$py" -c "import matplotlib" 2>/dev/null; then
   plot paper-sim-plane-contact "paper-sim: slider, plane, contact stage" "sim-slider-plane-*" --t1 1
   plot paper-sim-sine "paper-sim: slider, sine surface" "sim-slider-sine-*"
   plot arm-sim-sine "arm-sim: arm, sine surface" "sim-arm-sine-*"
