@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "support/test_support.h"
@@ -150,6 +151,37 @@ TEST(GateCli, ComparePairsRunsByNameOrPrefix) {
             "| equal | 0 / 0.05 (-0.05, -100 %) |\n");
   r = RunCli("compare " + kData + "/run1 " + kData + "/run2 --prefix sim-arm- sim-slider-");
   EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(GateCli, SuiteFoldersKeepTheirClaimsOutOfRunAndList) {
+  // validate expands a folder like run: claims.json beside the scenarios is not read as one.
+  auto r = RunCli("validate scenarios/paper-sim/ scenarios/baselines/");
+  EXPECT_EQ(r.exit_code, 2);  // the baselines folder holds no scenario at all
+  EXPECT_EQ(r.err, "forcebench: error: scenarios/baselines/: the folder holds no .json scenario\n");
+  r = RunCli("validate scenarios/paper-sim/ scenarios/arm-sim/ scenarios/paper-exp/");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli("list");
+  EXPECT_EQ(r.out.find("claims.json"), std::string::npos);
+  EXPECT_EQ(r.out.find("baseline.json"), std::string::npos);
+  EXPECT_NE(r.out.find("scenarios/paper-sim/plane.json"), std::string::npos);
+}
+
+TEST(GateCli, HtmlShowsFiguresAndContactSheetsRelativeToTheReport) {
+  const std::string dir = test::TempDir("gate-html");
+  std::filesystem::create_directories(dir + "/res/equal/frames");
+  std::filesystem::copy_file(test::SourceDir() + "/" + kData + "/run1/equal/metrics.json",
+                             dir + "/res/equal/metrics.json");
+  test::WriteFile(dir + "/res/equal/frames/contact_sheet.png", "png");
+  test::WriteFile(dir + "/force.png", "png");
+  const auto r =
+      RunCli("check " + dir + "/res --baseline " + kData + "/baseline.json --only equal " +
+             "--html " + dir + "/report/index.html --figure " + dir + "/force.png");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string h = test::ReadFile(dir + "/report/index.html");
+  EXPECT_NE(h.find("<img src=\"../force.png\""), std::string::npos);
+  EXPECT_NE(h.find("<img src=\"../res/equal/frames/contact_sheet.png\" alt=\"equal\""),
+            std::string::npos);
+  EXPECT_NE(h.find("passed: 4 passed, 0 failed"), std::string::npos);
 }
 
 // One more tick of sensor delay on the slider's plane runs: the committed baseline catches it,
