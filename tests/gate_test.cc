@@ -75,6 +75,7 @@ TEST(GateBaseline, MakeBaselineFromRun1ReproducesTheFixture) {
                                  fixture["tolerances"], fixture["description"]);
   EXPECT_EQ(made["runs"], fixture["runs"]);
   EXPECT_EQ(made["tolerances"], fixture["tolerances"]);
+  EXPECT_EQ(made["metrics"], fixture["metrics"]);
   // /stability/verdict exists only in the schema-2 run, so only it records one.
   EXPECT_TRUE(made["runs"]["v2"]["metrics"].contains("/stability/verdict"));
   EXPECT_FALSE(made["runs"]["equal"]["metrics"].contains("/stability/verdict"));
@@ -217,8 +218,13 @@ TEST(GateBaseline, BadBaselineFilesNameFileAndPointer) {
   b = good;
   b["tolerance"] = json::object();
   ExpectInputError(b,
-                   "b.json: /tolerance: unknown key (allowed: description, kind, made_from, runs, "
-                   "schema_version, tolerances)");
+                   "b.json: /tolerance: unknown key (allowed: description, kind, made_from, "
+                   "metrics, runs, schema_version, tolerances)");
+  b = good;
+  b["runs"]["equal"]["metrics"]["/force_true/contact/peak_force_N"] = 33.0;
+  ExpectInputError(b,
+                   "b.json: /runs/equal/metrics/~1force_true~1contact~1peak_force_N: is not in "
+                   "the baseline's /metrics list");
   b = good;
   b["tolerances"]["runs"]["nobody"] = json::object();
   ExpectInputError(b, "b.json: /tolerances/runs/nobody: names a run the baseline lacks");

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <set>
 
 #include "cli/commands.h"
 #include "core/errors.h"
@@ -41,12 +40,7 @@ int DoBaseline(const BaselineArgs& a) {
     before = gate::ParseBaseline(old_doc, a.out);
     tolerances = old_doc["tolerances"];
     description = before.description;
-    if (a.metrics.empty()) {
-      std::set<std::string> kept;
-      for (const auto& [name, r] : before.runs)
-        for (const auto& [ptr, v] : r.metrics) kept.insert(ptr);
-      pointers.assign(kept.begin(), kept.end());
-    }
+    if (a.metrics.empty()) pointers = before.pointers;
   }
   if (!a.description.empty()) description = a.description;
   nlohmann::json doc = gate::MakeBaseline(runs, pointers, tolerances, description);
@@ -90,8 +84,8 @@ void AddBaselineCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--only", args->only, "record only runs matching this shell pattern; repeatable");
   cmd->add_option("--description", args->description, "the baseline's description");
   cmd->add_flag("--update", args->update,
-                "refresh an existing baseline, keeping its tolerances and metrics; prints what "
-                "changed");
+                "refresh an existing baseline, keeping its tolerances and metric list; prints "
+                "what changed");
   cmd->callback([args, exit_code] { *exit_code = DoBaseline(*args); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -175,8 +176,9 @@ bool MatchesAny(const std::string& name, const std::vector<std::string>& pattern
 
 Baseline ParseBaseline(const json& doc, const std::string& src) {
   if (!doc.is_object()) throw InputError(src + ": a baseline file is a JSON object");
-  OnlyKeys(doc, {"schema_version", "kind", "description", "made_from", "tolerances", "runs"}, src,
-           "");
+  OnlyKeys(doc,
+           {"schema_version", "kind", "description", "made_from", "metrics", "tolerances", "runs"},
+           src, "");
   if (!doc.contains("schema_version") || doc["schema_version"] != kBaselineSchema)
     throw InputErrorAt(
         src, "/schema_version",
@@ -193,6 +195,15 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   }
   if (doc.contains("made_from") && !doc["made_from"].is_object())
     throw InputErrorAt(src, "/made_from", "expected an object");
+  if (!doc.contains("metrics") || !doc["metrics"].is_array())
+    throw InputErrorAt(src, "/metrics", "expected the list of JSON pointers the baseline records");
+  for (size_t i = 0; i < doc["metrics"].size(); ++i) {
+    const json& p = doc["metrics"][i];
+    const std::string at = "/metrics/" + std::to_string(i);
+    if (!p.is_string()) throw InputErrorAt(src, at, "expected a JSON pointer, got " + p.dump());
+    CheckGatedPointer(p.get<std::string>(), src, at);
+    b.pointers.push_back(p.get<std::string>());
+  }
 
   const json& tol = Object(doc, "tolerances", src, "");
   OnlyKeys(tol, {"default", "metrics", "runs"}, src, "/tolerances");
@@ -235,6 +246,8 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
     for (const auto& [ptr, v] : m.items()) {
       const std::string vat = at + "/metrics/" + Tok(ptr);
       CheckGatedPointer(ptr, src, vat);
+      if (std::find(b.pointers.begin(), b.pointers.end(), ptr) == b.pointers.end())
+        throw InputErrorAt(src, vat, "is not in the baseline's /metrics list");
       if (!v.is_number() && !v.is_string() && !v.is_null())
         throw InputErrorAt(src, vat, "expected a number, a string or null, got " + v.dump());
       br.metrics[ptr] = v;
@@ -311,6 +324,7 @@ json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
         if (first["context"].contains(k)) made[k] = first["context"][k];
   }
   doc["made_from"] = made;
+  doc["metrics"] = pointers;
   doc["tolerances"] = tolerances;
   json rj = json::object();
   for (const auto& [name, m] : runs) {

@@ -43,6 +43,10 @@ struct BaselineRun {
 struct Baseline {
   std::string source;  // the file, for messages
   std::string description;
+  // The pointers the baseline records, where a run's metrics hold them (/metrics in the file):
+  // baseline --update records them again, so a pointer the metrics gain later (schema 2's
+  // /stability/verdict) is picked up.
+  std::vector<std::string> pointers;
   TolerancePolicy tolerances;
   std::map<std::string, BaselineRun> runs;
 };

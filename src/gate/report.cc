@@ -250,9 +250,9 @@ std::string HtmlClaimRows(const std::vector<const ClaimRow*>& rows, bool strict)
       "<th>section</th><th>note</th></tr>\n";
   for (const ClaimRow* c : rows)
     h += std::string("<tr class=\"") + CssClass(c->verdict, strict) + "\"><td class=\"v\">" +
-         VerdictName(c->verdict) + "</td><td><code>" + Xml(c->id) + "</code></td><td>" +
-         Xml(c->text) + "</td><td><code>" + Xml(c->values) + "</code></td><td>" + Xml(c->section) +
-         "</td><td>" + Xml(c->note) + "</td></tr>\n";
+         VerdictName(c->verdict) + "</td><td class=\"id\"><code>" + Xml(c->id) +
+         "</code></td><td>" + Xml(c->text) + "</td><td class=\"values\"><code>" + Xml(c->values) +
+         "</code></td><td>" + Xml(c->section) + "</td><td>" + Xml(c->note) + "</td></tr>\n";
   return h + "</table>\n";
 }
 
@@ -279,11 +279,12 @@ std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
       "table{border-collapse:collapse;font-size:13px;margin:8px 0}\n"
       "th,td{border:1px solid #ccc;padding:3px 7px;text-align:left;vertical-align:top}\n"
       "th{background:#f0f0f0}td.num{text-align:right;font-family:monospace}\n"
-      "td.num,td.run{white-space:nowrap}\n"
+      "td.num,td.run,td.id,td.values{white-space:nowrap}\n"
       "code{font-size:12px}summary{cursor:pointer;font-size:15px;margin:6px 0}\n"
       "tr.fail td{background:#fbe3e3}tr.other td{background:#fff6d9}\n"
       ".v{font-weight:bold}tr.pass .v{color:#185c18}tr.fail .v{color:#8a1616}\n"
-      "figure{display:inline-block;margin:8px}figure img{width:620px;border:1px solid #ddd}\n"
+      "figure{display:inline-block;margin:8px}figure img{width:580px;border:1px solid "
+      "#ddd}figcaption{font-size:12px;color:#555}\n"
       "</style></head><body>\n<h1>forcebench check</h1>\n";
   h += std::string("<p class=\"verdict ") + (c.failed ? "bad" : "ok") + "\">" +
        (c.failed ? "FAILED: " : "passed: ") + Xml(SummaryLine(r)) + "</p>\n";
@@ -309,6 +310,8 @@ std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
     if (!attention_b.empty()) h += HtmlBaselineRows(attention_b, r.strict);
   }
 
+  if (!figures.empty()) h += "<h2>Force and σ</h2>\n" + HtmlImages(figures);
+  if (!contact_sheets.empty()) h += "<h2>Rendered frames</h2>\n" + HtmlImages(contact_sheets);
   for (const std::string& src : r.claims_sources) {
     std::vector<const ClaimRow*> rows;
     for (const ClaimRow& cl : r.claims)
@@ -316,8 +319,6 @@ std::string Html(const CheckReport& r, const std::vector<HtmlImage>& figures,
     h += "<h2>Claims <code>" + Xml(src) + "</code> (" + std::to_string(rows.size()) + ")</h2>\n" +
          HtmlClaimRows(rows, r.strict);
   }
-  if (!figures.empty()) h += "<h2>Force and σ</h2>\n" + HtmlImages(figures);
-  if (!contact_sheets.empty()) h += "<h2>Rendered frames</h2>\n" + HtmlImages(contact_sheets);
   std::vector<std::string> sources = r.baseline_sources;
   for (const BaselineRow& b : r.baseline)
     if (std::find(sources.begin(), sources.end(), b.source) == sources.end())
