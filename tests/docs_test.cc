@@ -2,6 +2,7 @@
 // parameter declarations and must match the committed file; README commands exist.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 
 #include "support/test_support.h"
@@ -26,6 +27,18 @@ TEST(Docs, ReadmeCommandsExist) {
   }
   EXPECT_NE(test::ReadFile(test::SourceDir() + "/.ci/run").find("scripts/test.sh"),
             std::string::npos);
+  // Every script the README names exists.
+  for (size_t p = readme.find("scripts/"); p != std::string::npos;
+       p = readme.find("scripts/", p + 1)) {
+    size_t e = p + 8;
+    while (e < readme.size() && (std::isalnum(static_cast<unsigned char>(readme[e])) ||
+                                 readme[e] == '_' || readme[e] == '.'))
+      ++e;
+    const std::string path = readme.substr(p, e - p);
+    if (path.size() > 3 &&
+        (path.substr(path.size() - 3) == ".sh" || path.substr(path.size() - 3) == ".py"))
+      EXPECT_TRUE(std::filesystem::exists(test::SourceDir() + "/" + path)) << path;
+  }
 }
 
 }  // namespace
