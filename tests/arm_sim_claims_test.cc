@@ -32,7 +32,10 @@ std::map<std::string, RunResult>* ArmSim::runs_ = nullptr;
 std::vector<std::string>* ArmSim::warnings_ = nullptr;
 
 TEST_F(ArmSim, EveryRunCompletesWithoutMujocoWarnings) {
-  for (const auto& [name, r] : *runs_) EXPECT_EQ(r.outcome, Outcome::kCompleted) << name;
+  for (const auto& [name, r] : *runs_) {
+    EXPECT_EQ(r.outcome, Outcome::kCompleted) << name;
+    EXPECT_EQ(test::MujocoWarningCount(r), 0) << name;
+  }
   EXPECT_EQ(runs_->size(), 30u);
   EXPECT_TRUE(warnings_->empty());
 }

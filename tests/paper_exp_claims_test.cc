@@ -30,7 +30,10 @@ TEST(PaperExp, SuiteReproducesTheExperimentClaims) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("15 runs of 35 s in %.1f s wall\n", wall);
   ASSERT_EQ(runs.size(), 15u);
-  for (const auto& [name, r] : runs) EXPECT_EQ(r.outcome, Outcome::kCompleted) << name;
+  for (const auto& [name, r] : runs) {
+    EXPECT_EQ(r.outcome, Outcome::kCompleted) << name;
+    EXPECT_EQ(test::MujocoWarningCount(r), 0) << name;
+  }
   EXPECT_TRUE(TakeMujocoWarnings().empty());
 
   // 48 claims, 10 of them expected to fail: exp near HI on the elastic supports (2), exp

@@ -334,13 +334,11 @@ json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
                        : json("invalid_output");
     json vals = json::object();
     for (const std::string& p : pointers) {
+      // As written in metrics.json: a count stays an integer.
       const MetricValue v = Lookup(m, p);
-      if (v.kind == MetricValue::kNumber)
-        vals[p] = v.number;
-      else if (v.kind == MetricValue::kNull)
-        vals[p] = nullptr;
-      else if (v.kind == MetricValue::kString)
-        vals[p] = v.text;
+      if (v.kind == MetricValue::kNumber || v.kind == MetricValue::kNull ||
+          v.kind == MetricValue::kString)
+        vals[p] = m.at(json::json_pointer(p));
     }
     r["metrics"] = vals;
     rj[name] = r;

@@ -32,6 +32,11 @@ double Metric(const RunResult& r, const std::string& pointer) {
   return j.get<double>();
 }
 
+int MujocoWarningCount(const RunResult& r) {
+  const nlohmann::ordered_json::json_pointer p("/mujoco_warnings/count");
+  return r.metrics.contains(p) ? r.metrics.at(p).get<int>() : 0;
+}
+
 gate::RunSet ToRunSet(const std::map<std::string, RunResult>& runs) {
   gate::RunSet out;
   for (const auto& [name, r] : runs)

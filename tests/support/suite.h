@@ -22,6 +22,10 @@ std::map<std::string, RunResult> RunAll(const std::vector<Scenario>& scenarios);
 // A number inside metrics.json by JSON pointer, e.g. "/force_true/contact/overshoot_pct".
 double Metric(const RunResult& r, const std::string& pointer);
 
+// The MuJoCo warnings metrics.json reports for the run (/mujoco_warnings/count, metrics schema
+// 2), or 0 when the document has no such block.
+int MujocoWarningCount(const RunResult& r);
+
 // The metrics of in-memory runs, as the regression gate reads them.
 gate::RunSet ToRunSet(const std::map<std::string, RunResult>& runs);
 
