@@ -36,8 +36,9 @@ TEST(Docs, ReadmeCommandsExist) {
       ++e;
     const std::string path = readme.substr(p, e - p);
     if (path.size() > 3 &&
-        (path.substr(path.size() - 3) == ".sh" || path.substr(path.size() - 3) == ".py"))
+        (path.substr(path.size() - 3) == ".sh" || path.substr(path.size() - 3) == ".py")) {
       EXPECT_TRUE(std::filesystem::exists(test::SourceDir() + "/" + path)) << path;
+    }
   }
 }
 
