@@ -75,6 +75,7 @@ fb_module(scenario DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
 # record renders through the MuJoCo error guard of plant/mujoco_guard.h.
 fb_module(record DEPS fb_core fb_metrics fb_plant nlohmann_json::nlohmann_json Threads::Threads)
+fb_module(gate DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
 target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                            FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
@@ -92,7 +93,7 @@ endif()
 
 # The library as one target: forcebench::forcebench (in the build tree, fb_library).
 add_library(fb_library INTERFACE)
-target_link_libraries(fb_library INTERFACE fb_runner)
+target_link_libraries(fb_library INTERFACE fb_runner fb_gate)
 set_target_properties(fb_library PROPERTIES EXPORT_NAME forcebench)
 add_library(forcebench::forcebench ALIAS fb_library)
 
@@ -105,7 +106,7 @@ target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 # package (find_package(forcebench) -> forcebench::forcebench).
 install(TARGETS forcebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb_record fb_runner
-                fb_library
+                fb_gate fb_library
         EXPORT forcebenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
         FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
