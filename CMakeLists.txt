@@ -72,6 +72,7 @@ fb_module(scenario DEPS fb_core fb_control fb_sensing nlohmann_json::nlohmann_js
 fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
 fb_module(record DEPS fb_core fb_metrics nlohmann_json::nlohmann_json Threads::Threads)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
+fb_module(sweep DEPS fb_core fb_scenario fb_runner)
 target_compile_definitions(fb_plant PUBLIC FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 if(FB_HAVE_RENDER)
@@ -87,7 +88,7 @@ endif()
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
 add_executable(forcebench ${cli_srcs})
-target_link_libraries(forcebench PRIVATE fb_runner CLI11::CLI11)
+target_link_libraries(forcebench PRIVATE fb_runner fb_sweep CLI11::CLI11)
 target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 
 if(FB_BUILD_TESTS)

@@ -14,6 +14,7 @@ namespace fb {
 void AddRunCommand(CLI::App& app, int* exit_code);
 void AddValidateCommand(CLI::App& app, int* exit_code);
 void AddListCommand(CLI::App& app, int* exit_code);
+void AddSweepCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
 // Expands folders into the *.json files below them (sorted); keeps files as given.

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   fb::AddRunCommand(app, &exit_code);
   fb::AddValidateCommand(app, &exit_code);
   fb::AddListCommand(app, &exit_code);
+  fb::AddSweepCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,172 @@
+// forcebench sweep SWEEP : expand a sweep file into tasks and run them on a local pool of
+// worker processes or as a Slurm job array; summarise (SPEC §12). The logic is in src/sweep/.
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+#include "sweep/expand.h"
+#include "sweep/pool.h"
+#include "sweep/slurm.h"
+#include "sweep/summary.h"
+#include "sweep/task_store.h"
+
+namespace fb {
+namespace {
+
+struct SweepArgs {
+  std::string target;
+  std::string out = "results";
+  int jobs = 1;
+  int max_tasks = kDefaultMaxTasks;
+  std::string backend = "local";
+  bool dry_run = false;
+  bool no_run = false;
+  bool force = false;
+  bool no_submit = false;
+  bool collect = false;
+  bool markdown = false;
+  bool quiet = false;
+  int run_task = -1;
+  int record_crash = -1;
+  int exit_status = 0;
+  SlurmOptions slurm;
+};
+
+std::string SelfPath() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) throw InputError("cannot find the forcebench executable (/proc/self/exe)");
+  return std::string(buf, static_cast<size_t>(n));
+}
+
+int Summarise(const SweepFolder& f, const SweepSpec& spec, const std::vector<SweepTask>& tasks,
+              bool quiet) {
+  const std::vector<SummaryRowData> rows = CollectRows(f, spec, tasks);
+  WriteSummary(f, spec, rows);
+  if (!quiet) {
+    PrintBestAndFront(spec, rows, stdout);
+    std::printf("\nsummary: %s\n", f.Path("summary.csv").c_str());
+  }
+  for (const SummaryRowData& r : rows)
+    if (r.outcome != "completed") return kExitRunFailed;
+  return kExitOk;
+}
+
+// A sweep folder: one task (a worker), a crash record, or the summary.
+int DoFolder(const SweepArgs& a) {
+  const SweepFolder f{a.target};
+  if (a.run_task >= 0) {
+    const SweepTask t = ReadTask(f, a.run_task);
+    if (!a.force && TaskComplete(f, t, BinaryFingerprint())) return kExitOk;
+    return RunTaskHere(f, t);
+  }
+  if (a.record_crash >= 0) {
+    const SweepTask t = ReadTask(f, a.record_crash);
+    const bool signaled = a.exit_status > 128;
+    RecordTaskFailure(f, t, "crashed",
+                      CrashReason(signaled, signaled ? a.exit_status - 128 : a.exit_status));
+    return kExitOk;
+  }
+  if (a.collect) return Summarise(f, ReadSweepSpec(f), ReadTaskList(f), a.quiet);
+  throw InputError(a.target +
+                   ": a sweep folder takes --collect (or --run-task I); to run the sweep, "
+                   "give its sweep file");
+}
+
+int DoSweep(const SweepArgs& a) {
+  if (a.markdown) {
+    PrintSweepReference(stdout);
+    return kExitOk;
+  }
+  if (a.target.empty()) throw InputError("sweep: give a sweep file (or a sweep folder)");
+  if (std::filesystem::is_directory(a.target)) return DoFolder(a);
+  if (a.collect || a.run_task >= 0 || a.record_crash >= 0)
+    throw InputError(a.target + ": --collect and --run-task take a sweep folder");
+  if (a.jobs < 1) throw InputError("-j: expected at least 1 worker, got " + std::to_string(a.jobs));
+  if (a.backend != "local" && a.backend != "slurm")
+    throw InputError("--backend: \"" + a.backend + "\" is not one of: local, slurm");
+
+  const SweepSpec spec = LoadSweepFile(a.target);
+  const std::vector<SweepTask> tasks = ExpandSweep(spec, a.max_tasks);
+  if (a.dry_run) {
+    for (const SweepTask& t : tasks)
+      std::printf("%5d  %s  %s  %s\n", t.index, t.id.c_str(), t.name.c_str(),
+                  t.axes.dump().c_str());
+    std::printf("%zu tasks, every one validated\n", tasks.size());
+    return kExitOk;
+  }
+  const SweepFolder f{a.out + "/" + spec.name};
+  WriteTaskList(f, spec, tasks);
+  if (a.no_run) {
+    std::printf("%zu tasks: %s\n", tasks.size(), f.Path("tasks.jsonl").c_str());
+    return kExitOk;
+  }
+  if (a.backend == "slurm") {
+    SlurmOptions opt = a.slurm;
+    opt.exe = SelfPath();
+    const SlurmScripts s = WriteSlurmScripts(f, static_cast<int>(tasks.size()), opt);
+    std::printf("%zu tasks; scripts %s and %s\n", tasks.size(), s.array.c_str(), s.collect.c_str());
+    if (a.no_submit) return kExitOk;
+    const SlurmJobs j = SubmitSlurm(s);
+    std::printf(
+        "submitted array job %s and collect job %s (afterany); the summary appears "
+        "in %s\n",
+        j.array_job.c_str(), j.collect_job.c_str(), f.Path("summary.csv").c_str());
+    return kExitOk;
+  }
+  PoolOptions po;
+  po.jobs = a.jobs;
+  po.force = a.force;
+  po.quiet = a.quiet;
+  po.progress = isatty(fileno(stderr)) != 0;
+  const PoolReport rep = RunLocalPool(f, tasks, po);
+  if (!a.quiet)
+    std::printf("%d tasks: %d run, %d reused, %d not completed; %.1f s wall at -j %d\n", rep.total,
+                rep.ran, rep.skipped, rep.failed, rep.wall_s, a.jobs);
+  return Summarise(f, spec, tasks, a.quiet);
+}
+
+}  // namespace
+
+void AddSweepCommand(CLI::App& app, int* exit_code) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run a batch sweep: expand SWEEP into tasks, run them (-j N local workers or a Slurm "
+      "array) into OUT/<sweep>/, write summary.csv, summary.json and pareto.csv. Exit 1 when "
+      "a task did not complete");
+  cmd->add_option("sweep", a->target, "a sweep file, or a sweep folder (with --collect)");
+  cmd->add_option("-j,--jobs", a->jobs, "worker processes of the local backend")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "folder that receives <sweep>/")->capture_default_str();
+  cmd->add_option("--backend", a->backend, "local or slurm")->capture_default_str();
+  cmd->add_option("--max-tasks", a->max_tasks, "refuse sweeps of more tasks than this")
+      ->capture_default_str();
+  cmd->add_flag("--dry-run", a->dry_run, "expand and validate, print the task list, run nothing");
+  cmd->add_flag("--no-run", a->no_run,
+                "write the sweep folder and tasks.jsonl, run nothing (for xargs or parallel)");
+  cmd->add_flag("--force", a->force, "rerun tasks that already have a complete result");
+  cmd->add_flag("--collect", a->collect,
+                "with a sweep folder: rebuild the summary from whatever has finished");
+  cmd->add_flag("--no-submit", a->no_submit, "slurm: write the scripts, do not submit them");
+  cmd->add_option("--slurm-limit", a->slurm.limit,
+                  "slurm: array elements running at once (0 = no limit)")
+      ->capture_default_str();
+  cmd->add_option("--slurm-time", a->slurm.time, "slurm: time limit per task")
+      ->capture_default_str();
+  cmd->add_option("--slurm-mem", a->slurm.mem, "slurm: memory per task")->capture_default_str();
+  cmd->add_option("--slurm-partition", a->slurm.partition, "slurm: partition");
+  cmd->add_flag("--markdown", a->markdown, "print the sweep-file reference (Markdown)");
+  cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
+  cmd->add_option("--run-task", a->run_task, "with a sweep folder: run task I here (a worker)");
+  cmd->add_option("--record-crash", a->record_crash, "")->group("");
+  cmd->add_option("--exit-status", a->exit_status, "")->group("");
+  cmd->callback([a, exit_code] { *exit_code = DoSweep(*a); });
+}
+
+}  // namespace fb

@@ -1,0 +1,38 @@
+// The local backend: a pool of isolated worker processes. Each task runs in its own forked
+// process, so a crash or an abort of one is recorded as that task's outcome ("crashed") and
+// the sweep goes on; a divergence is an ordinary outcome recorded by the run itself.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sweep/task_store.h"
+
+namespace fb {
+
+struct PoolOptions {
+  int jobs = 1;
+  bool force = false;     // rerun tasks whose complete result matches
+  bool progress = false;  // a progress bar on stderr (a terminal); else plain lines
+  bool quiet = false;     // neither
+};
+
+struct PoolReport {
+  int total = 0;
+  int skipped = 0;  // complete results reused
+  int ran = 0;
+  int failed = 0;  // ran, and the outcome was not "completed"
+  double wall_s = 0.0;
+};
+
+// Runs every task that has no complete result (all with force), at most opt.jobs at once.
+// Appends one line per finished task to <sweep>/sweep.log.
+PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& tasks,
+                        const PoolOptions& opt);
+
+// The outcome a task's folder records: metrics.json's /outcome/status, failure.json's
+// outcome, or "missing".
+std::string TaskOutcome(const SweepFolder& f, const SweepTask& t);
+
+}  // namespace fb

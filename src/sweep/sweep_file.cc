@@ -1,0 +1,428 @@
+#include "sweep/sweep_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/errors.h"
+#include "scenario/json_strict.h"
+
+namespace fb {
+namespace {
+
+using json = nlohmann::json;
+
+// One row per key a sweep file may hold: the loader rejects every other key and the
+// reference is printed from these rows, so the two cannot drift apart.
+struct KeyDoc {
+  const char* section;  // "" top level, "base[]", "axes[]", "range", "sample", ...
+  const char* key;
+  const char* type;
+  const char* def;  // "" = required
+  const char* meaning;
+};
+
+const std::vector<KeyDoc>& Keys() {
+  static const std::vector<KeyDoc> keys = {
+      {"", "schema_version", "integer", "", "must be 1"},
+      {"", "name", "string", "",
+       "sweep name: letters, digits, `.`, `_`, `-`; the results go to `OUT/<name>/`"},
+      {"", "description", "string", "\"\"", "free text"},
+      {"", "base", "list of objects", "",
+       "the base runs; every task is one base run with one point of the axes"},
+      {"", "set", "object", "{}",
+       "fixed overrides, JSON pointer → value, applied to every base run before the axes "
+       "(the same rules as `--set`)"},
+      {"", "axes", "list of objects", "[]", "the swept keys (below); none = the base runs only"},
+      {"", "combine", "\"grid\" \\| \"zip\" \\| \"random\"", "\"grid\"",
+       "grid: cartesian product of the axes' points; zip: the i-th point of every axis (equal "
+       "lengths); random: `samples` independent draws of every axis"},
+      {"", "samples", "integer ≥ 1", "—", "number of points in random mode (required there)"},
+      {"", "replicates", "integer ≥ 1", "1",
+       "independent repetitions of every point; replicate r runs with seed = base seed + r"},
+      {"", "metrics", "list of objects", "[]",
+       "summary columns: `name` and `pointer` into metrics.json (a missing value is empty)"},
+      {"", "objectives", "list of objects", "[]",
+       "Pareto objectives: `metric` (a metrics name) and `goal` (\"min\" or \"max\")"},
+      {"", "stability", "object", "{}", "how a task is classified stable (below)"},
+      {"base[]", "file", "string", "—",
+       "a scenario file, relative to the sweep file's folder (or `scenario`)"},
+      {"base[]", "only", "list of strings", "[]", "run-name patterns within the file"},
+      {"base[]", "scenario", "object", "—", "an inline scenario instead of `file`"},
+      {"axes[]", "pointer", "string", "", "JSON pointer of the scenario key this axis sets"},
+      {"axes[]", "name", "string", "last pointer token", "label in task names and summary columns"},
+      {"axes[]", "values", "list", "—", "explicit points (exactly one of values, range, sample)"},
+      {"axes[]", "range", "object", "—", "evenly spaced points: from, to, steps, scale"},
+      {"axes[]", "sample", "object", "—", "random points: dist and its parameters, seed, count"},
+      {"axes[]", "integer", "bool", "false", "round every point to a whole number"},
+      {"range", "from", "number", "", "first point"},
+      {"range", "to", "number", "", "last point"},
+      {"range", "steps", "integer ≥ 1", "", "number of points, ends included"},
+      {"range", "scale", "\"linear\" \\| \"log\"", "\"linear\"",
+       "log: geometric spacing (from and to > 0)"},
+      {"sample", "dist", "\"uniform\" \\| \"log_uniform\" \\| \"normal\" \\| \"choice\"", "",
+       "the distribution"},
+      {"sample", "low", "number", "—", "uniform, log_uniform (> 0): lower end"},
+      {"sample", "high", "number", "—", "uniform, log_uniform: upper end"},
+      {"sample", "mean", "number", "—", "normal: mean"},
+      {"sample", "std", "number ≥ 0", "—", "normal: standard deviation"},
+      {"sample", "clip", "[low, high]", "none", "normal: draws are clipped into this interval"},
+      {"sample", "values", "list", "—", "choice: the points drawn from, with equal weight"},
+      {"sample", "seed", "integer ≥ 0", "1",
+       "this axis's own random stream (SplitMix64); the same seed gives the same draws"},
+      {"sample", "count", "integer ≥ 1", "—", "draws in grid and zip mode (random mode: samples)"},
+      {"metrics[]", "name", "string", "", "column name"},
+      {"metrics[]", "pointer", "string", "", "JSON pointer into metrics.json"},
+      {"objectives[]", "metric", "string", "", "a name from `metrics`"},
+      {"objectives[]", "goal", "\"min\" \\| \"max\"", "\"min\"", "direction"},
+      {"stability", "max_abs_err_N", "number > 0", "5",
+       "built-in rule: stable = outcome completed, tracking max \\|f_true − f_d\\| ≤ this, and "
+       "at most `max_contact_losses` contact losses after first contact"},
+      {"stability", "max_contact_losses", "integer ≥ 0", "0", "built-in rule (above)"},
+      {"stability", "pointer", "string", "none",
+       "instead of the built-in rule: a verdict in metrics.json, e.g. `/stability/verdict`"},
+      {"stability", "stable_values", "list of strings", "[\"settled\"]",
+       "with `pointer`: the verdicts that count as stable"},
+  };
+  return keys;
+}
+
+struct Ctx {
+  std::string source;
+  [[noreturn]] void Fail(const std::string& ptr, const std::string& msg) const {
+    throw InputErrorAt(source, ptr, msg);
+  }
+};
+
+std::string DefText(const KeyDoc& k) {
+  if (k.def[0] == '\0') return "required";
+  if (std::string(k.def) == "—") return "—";
+  return std::string("`") + k.def + "`";
+}
+
+void CheckKeys(const Ctx& cx, const json& obj, const char* section, const std::string& ptr) {
+  if (!obj.is_object()) cx.Fail(ptr.empty() ? "/" : ptr, "expected an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool known = false;
+    std::string allowed;
+    for (const KeyDoc& k : Keys()) {
+      if (std::string(k.section) != section) continue;
+      allowed += (allowed.empty() ? "" : ", ") + std::string(k.key);
+      if (it.key() == k.key) known = true;
+    }
+    if (!known)
+      cx.Fail(ptr + "/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
+  }
+  for (const KeyDoc& k : Keys())
+    if (std::string(k.section) == section && k.def[0] == '\0' && !obj.contains(k.key))
+      cx.Fail(ptr + "/" + k.key, "required key is missing");
+}
+
+double Number(const Ctx& cx, const json& j, const std::string& ptr) {
+  if (!j.is_number()) cx.Fail(ptr, "expected a number, got " + j.dump());
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) cx.Fail(ptr, "expected a finite number");
+  return v;
+}
+
+long long Integer(const Ctx& cx, const json& j, const std::string& ptr, long long min) {
+  if (!j.is_number_integer())
+    cx.Fail(ptr, "expected a whole number >= " + std::to_string(min) + ", got " + j.dump());
+  const long long v = j.get<long long>();
+  if (v < min)
+    cx.Fail(ptr,
+            "expected a whole number >= " + std::to_string(min) + ", got " + std::to_string(v));
+  return v;
+}
+
+std::string String(const Ctx& cx, const json& j, const std::string& ptr) {
+  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + j.dump());
+  return j.get<std::string>();
+}
+
+std::string Pointer(const Ctx& cx, const json& j, const std::string& ptr) {
+  const std::string p = String(cx, j, ptr);
+  if (p.empty() || p[0] != '/') cx.Fail(ptr, "\"" + p + "\" is not a JSON pointer (/a/b)");
+  try {
+    (void)json::json_pointer(p);
+  } catch (const json::exception&) {
+    cx.Fail(ptr, "\"" + p + "\" is not a valid JSON pointer");
+  }
+  return p;
+}
+
+bool NameOk(const std::string& n) {
+  if (n.empty()) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'))
+      return false;
+  return true;
+}
+
+const json& List(const Ctx& cx, const json& j, const std::string& ptr) {
+  if (!j.is_array()) cx.Fail(ptr, "expected a list, got " + j.dump());
+  return j;
+}
+
+void LoadSample(const Ctx& cx, const json& s, const std::string& ptr, Axis& a) {
+  CheckKeys(cx, s, "sample", ptr);
+  if (!s.contains("dist")) cx.Fail(ptr + "/dist", "required key is missing");
+  const std::string d = String(cx, s["dist"], ptr + "/dist");
+  auto need = [&](const char* k) -> const json& {
+    if (!s.contains(k)) cx.Fail(ptr + "/" + k, std::string("required for dist \"") + d + "\"");
+    return s[k];
+  };
+  auto forbid = [&](std::initializer_list<const char*> ks) {
+    for (const char* k : ks)
+      if (s.contains(k)) cx.Fail(ptr + "/" + k, "not used by dist \"" + d + "\"");
+  };
+  if (d == "uniform" || d == "log_uniform") {
+    a.dist = d == "uniform" ? Distribution::kUniform : Distribution::kLogUniform;
+    a.low = Number(cx, need("low"), ptr + "/low");
+    a.high = Number(cx, need("high"), ptr + "/high");
+    forbid({"mean", "std", "clip", "values"});
+    if (!(a.low < a.high)) cx.Fail(ptr + "/high", "must be greater than low");
+    if (d == "log_uniform" && a.low <= 0) cx.Fail(ptr + "/low", "must be > 0 for log_uniform");
+  } else if (d == "normal") {
+    a.dist = Distribution::kNormal;
+    a.mean = Number(cx, need("mean"), ptr + "/mean");
+    a.std = Number(cx, need("std"), ptr + "/std");
+    forbid({"low", "high", "values"});
+    if (a.std < 0) cx.Fail(ptr + "/std", "must be >= 0");
+    if (s.contains("clip")) {
+      const json& c = List(cx, s["clip"], ptr + "/clip");
+      if (c.size() != 2) cx.Fail(ptr + "/clip", "expected [low, high]");
+      a.clip = true;
+      a.clip_low = Number(cx, c[0], ptr + "/clip/0");
+      a.clip_high = Number(cx, c[1], ptr + "/clip/1");
+      if (!(a.clip_low <= a.clip_high)) cx.Fail(ptr + "/clip", "low must not exceed high");
+    }
+  } else if (d == "choice") {
+    a.dist = Distribution::kChoice;
+    forbid({"low", "high", "mean", "std", "clip"});
+    const json& v = List(cx, need("values"), ptr + "/values");
+    if (v.empty()) cx.Fail(ptr + "/values", "needs at least one value");
+    a.values.assign(v.begin(), v.end());
+  } else {
+    cx.Fail(ptr + "/dist", "\"" + d + "\" is not one of: uniform, log_uniform, normal, choice");
+  }
+  if (s.contains("seed")) a.seed = Integer(cx, s["seed"], ptr + "/seed", 0);
+  if (s.contains("count")) a.count = Integer(cx, s["count"], ptr + "/count", 1);
+}
+
+Axis LoadAxis(const Ctx& cx, const json& j, const std::string& ptr) {
+  CheckKeys(cx, j, "axes[]", ptr);
+  Axis a;
+  if (!j.contains("pointer")) cx.Fail(ptr + "/pointer", "required key is missing");
+  a.pointer = Pointer(cx, j["pointer"], ptr + "/pointer");
+  a.name = j.contains("name") ? String(cx, j["name"], ptr + "/name")
+                              : a.pointer.substr(a.pointer.rfind('/') + 1);
+  if (!NameOk(a.name))
+    cx.Fail(ptr + "/name", "\"" + a.name + "\" must be letters, digits, '.', '_' or '-'");
+  if (j.contains("integer")) {
+    if (!j["integer"].is_boolean()) cx.Fail(ptr + "/integer", "expected true or false");
+    a.integer = j["integer"].get<bool>();
+  }
+  const int kinds = j.contains("values") + j.contains("range") + j.contains("sample");
+  if (kinds != 1) cx.Fail(ptr, "needs exactly one of values, range, sample");
+  if (j.contains("values")) {
+    a.kind = AxisKind::kValues;
+    const json& v = List(cx, j["values"], ptr + "/values");
+    if (v.empty()) cx.Fail(ptr + "/values", "needs at least one value");
+    a.values.assign(v.begin(), v.end());
+  } else if (j.contains("range")) {
+    a.kind = AxisKind::kRange;
+    const json& r = j["range"];
+    const std::string rp = ptr + "/range";
+    CheckKeys(cx, r, "range", rp);
+    a.from = Number(cx, r["from"], rp + "/from");
+    a.to = Number(cx, r["to"], rp + "/to");
+    a.steps = Integer(cx, r["steps"], rp + "/steps", 1);
+    const std::string scale =
+        r.contains("scale") ? String(cx, r["scale"], rp + "/scale") : "linear";
+    if (scale != "linear" && scale != "log")
+      cx.Fail(rp + "/scale", "\"" + scale + "\" is not one of: linear, log");
+    a.log = scale == "log";
+    if (a.log && (a.from <= 0 || a.to <= 0)) cx.Fail(rp, "a log range needs from > 0 and to > 0");
+  } else {
+    a.kind = AxisKind::kSample;
+    LoadSample(cx, j["sample"], ptr + "/sample", a);
+  }
+  return a;
+}
+
+}  // namespace
+
+SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
+  namespace fs = std::filesystem;
+  const Ctx cx{source};
+  CheckKeys(cx, doc, "", "");
+  SweepSpec s;
+  s.source = source;
+  s.doc = nlohmann::ordered_json::parse(doc.dump());
+  if (Integer(cx, doc["schema_version"], "/schema_version", 0) != kSweepSchemaVersion)
+    cx.Fail("/schema_version", "expected 1, got " + doc["schema_version"].dump());
+  s.name = String(cx, doc["name"], "/name");
+  if (!NameOk(s.name))
+    cx.Fail("/name", "\"" + s.name + "\" must be letters, digits, '.', '_' or '-'");
+  if (doc.contains("description")) s.description = String(cx, doc["description"], "/description");
+
+  const json& bases = List(cx, doc["base"], "/base");
+  if (bases.empty()) cx.Fail("/base", "needs at least one base scenario");
+  const fs::path dir = fs::path(source).parent_path();
+  for (size_t i = 0; i < bases.size(); ++i) {
+    const std::string bp = "/base/" + std::to_string(i);
+    CheckKeys(cx, bases[i], "base[]", bp);
+    SweepBase b;
+    if (bases[i].contains("file") == bases[i].contains("scenario"))
+      cx.Fail(bp, "needs exactly one of file, scenario");
+    if (bases[i].contains("file")) {
+      const fs::path f = String(cx, bases[i]["file"], bp + "/file");
+      b.file = (f.is_absolute() ? f : dir / f).lexically_normal().string();
+      if (!fs::is_regular_file(b.file)) cx.Fail(bp + "/file", "no such file: " + b.file);
+    } else {
+      if (!bases[i]["scenario"].is_object()) cx.Fail(bp + "/scenario", "expected an object");
+      b.inline_scenario = bases[i]["scenario"];
+    }
+    if (bases[i].contains("only"))
+      for (const json& p : List(cx, bases[i]["only"], bp + "/only"))
+        b.only.push_back(String(cx, p, bp + "/only"));
+    s.bases.push_back(std::move(b));
+  }
+  if (doc.contains("set")) {
+    if (!doc["set"].is_object()) cx.Fail("/set", "expected an object of pointer: value");
+    for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
+      const std::string p = "/set/" + PointerToken(it.key());
+      s.set.push_back({Pointer(cx, json(it.key()), p), it.value()});
+    }
+  }
+  std::set<std::string> axis_names;
+  if (doc.contains("axes")) {
+    const json& axes = List(cx, doc["axes"], "/axes");
+    for (size_t i = 0; i < axes.size(); ++i) {
+      Axis a = LoadAxis(cx, axes[i], "/axes/" + std::to_string(i));
+      if (!axis_names.insert(a.name).second)
+        cx.Fail("/axes/" + std::to_string(i) + "/name", "axis name \"" + a.name + "\" repeats");
+      s.axes.push_back(std::move(a));
+    }
+  }
+  const std::string combine =
+      doc.contains("combine") ? String(cx, doc["combine"], "/combine") : "grid";
+  if (combine == "grid") {
+    s.combine = Combine::kGrid;
+  } else if (combine == "zip") {
+    s.combine = Combine::kZip;
+  } else if (combine == "random") {
+    s.combine = Combine::kRandom;
+  } else {
+    cx.Fail("/combine", "\"" + combine + "\" is not one of: grid, zip, random");
+  }
+  if (s.combine == Combine::kRandom) {
+    if (!doc.contains("samples")) cx.Fail("/samples", "required when combine is \"random\"");
+    s.samples = Integer(cx, doc["samples"], "/samples", 1);
+  } else if (doc.contains("samples")) {
+    cx.Fail("/samples", "only used when combine is \"random\"");
+  }
+  for (size_t i = 0; i < s.axes.size(); ++i) {
+    const Axis& a = s.axes[i];
+    const std::string ap = "/axes/" + std::to_string(i) + "/sample";
+    if (a.kind != AxisKind::kSample) continue;
+    if (s.combine == Combine::kRandom && a.count != 0)
+      cx.Fail(ap + "/count", "not used in random mode (samples sets the number of draws)");
+    if (s.combine != Combine::kRandom && a.count == 0)
+      cx.Fail(ap + "/count", "required in grid and zip mode");
+  }
+  if (doc.contains("replicates")) s.replicates = Integer(cx, doc["replicates"], "/replicates", 1);
+
+  std::set<std::string> metric_names;
+  if (doc.contains("metrics")) {
+    const json& ms = List(cx, doc["metrics"], "/metrics");
+    for (size_t i = 0; i < ms.size(); ++i) {
+      const std::string mp = "/metrics/" + std::to_string(i);
+      CheckKeys(cx, ms[i], "metrics[]", mp);
+      SweepMetric m{String(cx, ms[i]["name"], mp + "/name"),
+                    Pointer(cx, ms[i]["pointer"], mp + "/pointer")};
+      if (!NameOk(m.name))
+        cx.Fail(mp + "/name", "\"" + m.name + "\" must be letters, digits, '.', '_' or '-'");
+      if (!metric_names.insert(m.name).second || axis_names.count(m.name))
+        cx.Fail(mp + "/name", "column name \"" + m.name + "\" repeats");
+      s.metrics.push_back(std::move(m));
+    }
+  }
+  if (doc.contains("objectives")) {
+    const json& os = List(cx, doc["objectives"], "/objectives");
+    for (size_t i = 0; i < os.size(); ++i) {
+      const std::string op = "/objectives/" + std::to_string(i);
+      CheckKeys(cx, os[i], "objectives[]", op);
+      Objective o;
+      o.metric = String(cx, os[i]["metric"], op + "/metric");
+      if (!metric_names.count(o.metric))
+        cx.Fail(op + "/metric", "\"" + o.metric + "\" is not a name in /metrics");
+      const std::string goal =
+          os[i].contains("goal") ? String(cx, os[i]["goal"], op + "/goal") : "min";
+      if (goal != "min" && goal != "max")
+        cx.Fail(op + "/goal", "\"" + goal + "\" is not one of: min, max");
+      o.minimise = goal == "min";
+      s.objectives.push_back(o);
+    }
+  }
+  s.stability.stable_values = {"settled"};
+  if (doc.contains("stability")) {
+    const json& st = doc["stability"];
+    CheckKeys(cx, st, "stability", "/stability");
+    if (st.contains("pointer")) {
+      s.stability.pointer = Pointer(cx, st["pointer"], "/stability/pointer");
+      if (st.contains("max_abs_err_N") || st.contains("max_contact_losses"))
+        cx.Fail("/stability/pointer", "use either pointer or the built-in criterion's keys");
+      if (st.contains("stable_values")) {
+        s.stability.stable_values.clear();
+        for (const json& v : List(cx, st["stable_values"], "/stability/stable_values"))
+          s.stability.stable_values.push_back(String(cx, v, "/stability/stable_values"));
+      }
+    } else {
+      if (st.contains("stable_values"))
+        cx.Fail("/stability/stable_values", "only used with /stability/pointer");
+      if (st.contains("max_abs_err_N")) {
+        s.stability.max_abs_err_N = Number(cx, st["max_abs_err_N"], "/stability/max_abs_err_N");
+        if (s.stability.max_abs_err_N <= 0) cx.Fail("/stability/max_abs_err_N", "must be > 0");
+      }
+      if (st.contains("max_contact_losses"))
+        s.stability.max_contact_losses =
+            Integer(cx, st["max_contact_losses"], "/stability/max_contact_losses", 0);
+    }
+  }
+  return s;
+}
+
+SweepSpec LoadSweepFile(const std::string& path) {
+  return LoadSweepJson(LoadStrictJsonFile(path), path);
+}
+
+void PrintSweepReference(std::FILE* out) {
+  std::fprintf(out,
+               "# Sweep file reference\n\n"
+               "Generated by `forcebench sweep --markdown` from the key table the sweep loader "
+               "checks against; a test fails when this file and the code disagree. Loading is "
+               "as strict as for scenarios: an unknown or duplicate key, a wrong type or a "
+               "missing required key is an error naming its JSON pointer. Whether every point "
+               "fits its scenario key is checked when the sweep expands, before anything "
+               "runs.\n\n");
+  const char* titles[][2] = {{"", "Top level"},
+                             {"base[]", "`/base/N`"},
+                             {"axes[]", "`/axes/N`"},
+                             {"range", "`/axes/N/range`"},
+                             {"sample", "`/axes/N/sample`"},
+                             {"metrics[]", "`/metrics/N`"},
+                             {"objectives[]", "`/objectives/N`"},
+                             {"stability", "`/stability`"}};
+  for (const auto& t : titles) {
+    std::fprintf(out, "## %s\n\n| key | type | default | meaning |\n|---|---|---|---|\n", t[1]);
+    for (const KeyDoc& k : Keys())
+      if (std::string(k.section) == t[0])
+        std::fprintf(out, "| `%s` | %s | %s | %s |\n", k.key, k.type, DefText(k).c_str(),
+                     k.meaning);
+    std::fprintf(out, "\n");
+  }
+}
+
+}  // namespace fb
