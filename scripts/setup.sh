@@ -11,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev liblodepng-dev    # off-screen rendering and PNG
   clang-format
   ffmpeg python3-matplotlib        # video and plots
+  slurm-wlm munge                  # the Slurm backend's test (scripts/slurm_local.sh)
 )
 
 missing=()
