@@ -7,7 +7,7 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
                          ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc)
-  target_link_libraries(${name} PRIVATE fb_runner GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE fb_runner fb_sweep GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${FB_WARNINGS})
   target_compile_definitions(${name} PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

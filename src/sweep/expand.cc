@@ -123,6 +123,7 @@ std::string TaskIdOf(const ordered_json& resolved) { return HexId(Fnv1a64(resolv
 std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
   // The points: one vector of values (one per axis) per point.
   std::vector<std::vector<json>> points;
+  bool truncated = false;  // a huge grid is not materialised to be refused
   const size_t na = spec.axes.size();
   if (na == 0) {
     points.push_back({});
@@ -162,7 +163,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
         }
         points.push_back(std::move(p));
       }
-      if (total > points.size()) points.resize(static_cast<size_t>(max_tasks) + 1);
+      truncated = total > points.size();
     }
   }
 
@@ -180,8 +181,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
                       spec.replicates;
   if (n == 0) throw InputError(spec.source + ": the sweep expands to no task");
   if (n > max_tasks)
-    throw InputError(spec.source + ": the sweep expands to " +
-                     (points.size() > static_cast<size_t>(max_tasks) ? "more than " : "") +
+    throw InputError(spec.source + ": the sweep expands to " + (truncated ? "more than " : "") +
                      std::to_string(n) + " tasks, more than the limit of " +
                      std::to_string(max_tasks) + "; pass --max-tasks to allow more");
 
