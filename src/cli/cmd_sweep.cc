@@ -93,6 +93,7 @@ int DoSweep(const SweepArgs& a) {
 
   const SweepSpec spec = LoadSweepFile(a.target);
   const std::vector<SweepTask> tasks = ExpandSweep(spec, a.max_tasks);
+  PrepareEveryTask(spec, tasks);
   if (a.dry_run) {
     for (const SweepTask& t : tasks)
       std::printf("%5d  %s  %s  %s\n", t.index, t.id.c_str(), t.name.c_str(),

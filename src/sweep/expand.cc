@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/rng.h"
+#include "runner/run.h"
 #include "sweep/hash.h"
 
 namespace fb {
@@ -245,6 +246,16 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
     }
   }
   return tasks;
+}
+
+void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks) {
+  for (const SweepTask& t : tasks) {
+    try {
+      (void)Prepare(LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0));
+    } catch (const InputError& e) {
+      throw InputError(spec.source + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace fb

@@ -29,6 +29,10 @@ std::vector<nlohmann::json> AxisPoints(const Axis& a);
 // empty sweep, or one of more than max_tasks tasks, is refused.
 std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks = kDefaultMaxTasks);
 
+// Builds every task's plant once (Prepare: model files, the arm's reach, frame settings), so
+// a task that cannot run is refused before the first one runs. Throws InputError naming it.
+void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks);
+
 // Task ids are FNV-1a 64 of this text.
 std::string TaskIdOf(const nlohmann::ordered_json& resolved_scenario);
 
