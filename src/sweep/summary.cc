@@ -87,8 +87,9 @@ bool IsStable(const StabilityRule& rule, const json& m) {
   const json* err = At(m, "/force_true/tracking/max_abs_err_N");
   const json* losses = At(m, "/force_true/contact_losses/count");
   return status != nullptr && *status == "completed" && err != nullptr && err->is_number() &&
-         err->get<double>() <= rule.max_abs_err_N && losses != nullptr &&
-         losses->get<int>() <= rule.max_contact_losses;
+         err->get<double>() <= rule.max_abs_err_N &&
+         (rule.max_contact_losses < 0 ||
+          (losses != nullptr && losses->get<int>() <= rule.max_contact_losses));
 }
 
 std::vector<SummaryRowData> CollectRows(const SweepFolder& f, const SweepSpec& spec,

@@ -76,9 +76,9 @@ const std::vector<KeyDoc>& Keys() {
       {"objectives[]", "metric", "string", "", "a name from `metrics`"},
       {"objectives[]", "goal", "\"min\" \\| \"max\"", "\"min\"", "direction"},
       {"stability", "max_abs_err_N", "number > 0", "5",
-       "built-in rule: stable = outcome completed, tracking max \\|f_true − f_d\\| ≤ this, and "
-       "at most `max_contact_losses` contact losses after first contact"},
-      {"stability", "max_contact_losses", "integer ≥ 0", "0", "built-in rule (above)"},
+       "built-in rule: stable = outcome completed and tracking max \\|f_true − f_d\\| ≤ this "
+       "(and, when given, at most `max_contact_losses` contact losses after first contact)"},
+      {"stability", "max_contact_losses", "integer ≥ 0", "not checked", "built-in rule (above)"},
       {"stability", "pointer", "string", "none",
        "instead of the built-in rule: a verdict in metrics.json, e.g. `/stability/verdict`"},
       {"stability", "stable_values", "list of strings", "[\"settled\"]",

@@ -58,13 +58,14 @@ struct Objective {
 };
 
 // How a task is classified stable. Either the built-in criterion on the metrics (outcome
-// completed, tracking max |error| within a bound, at most so many contact losses) or a verdict
+// completed, tracking max |error| within a bound, optionally at most so many contact losses)
+// or a verdict
 // read from metrics.json at `pointer` that must be one of `stable_values`.
 struct StabilityRule {
   std::string pointer;  // "" = built-in criterion
   std::vector<std::string> stable_values;
   double max_abs_err_N = 5.0;
-  int max_contact_losses = 0;
+  int max_contact_losses = -1;  // < 0: not checked
 };
 
 struct SweepSpec {
