@@ -6,3 +6,8 @@ if(FB_HAVE_RENDER)
   target_compile_options(render_bench PRIVATE ${FB_WARNINGS})
   target_compile_definitions(render_bench PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+add_executable(sweep_bench sweep_bench.cc)
+target_link_libraries(sweep_bench PRIVATE fb_sweep benchmark::benchmark)
+target_compile_options(sweep_bench PRIVATE ${FB_WARNINGS})
+target_compile_definitions(sweep_bench PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
