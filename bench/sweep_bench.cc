@@ -1,10 +1,13 @@
 // The local sweep backend's scaling and its own cost per task (issue 9):
 //   build/bench/sweep_bench
-// BM_SweepScaling runs the same 8 paper-sim slider tasks (AHI on the plane, 5 s each) with
-// 1 and 2 workers and reports tasks per second for both and their ratio (the target on a
-// 2-core machine: >= 1.9). runner_overhead_pct is the runner's own cost per task at -j 1 —
-// everything but the simulation loop (forking, loading, preparing the plant, writing the
-// result folder) — as a share of the task's wall time (the target: < 5 %).
+// BM_SweepScaling runs the same 8 paper-sim slider tasks (AHI on the plane, 5 s each) in this
+// process (Prepare, Simulate, WriteResult: what `forcebench run` does), then through the
+// worker pool with 1 and 2 workers. Counters: tasks per second at -j 1 and -j 2 and their
+// ratio (target on a 2-core machine: >= 1.9); runner_overhead_pct, the sweep runner's own
+// cost per task at -j 1 (fork, task list, task.json, outcome, log) as a share of the
+// in-process run's wall time (target: < 5 %); sim_share_pct, the simulation loop's share of
+// the in-process run (the rest is building the plant and writing the result folder).
+// Only meaningful on an otherwise idle machine.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -14,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "runner/run.h"
 #include "sweep/expand.h"
 #include "sweep/pool.h"
 #include "sweep/task_store.h"
@@ -56,6 +60,18 @@ double SimulationSeconds(const fb::SweepFolder& f, const std::vector<fb::SweepTa
   return s;
 }
 
+// Wall seconds of running every task in this process, as `forcebench run` would.
+double InProcess(const fb::SweepFolder& f, const std::vector<fb::SweepTask>& tasks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const fb::SweepTask& t : tasks) {
+    const fb::Scenario s = fb::LoadScenarioJson(json::parse(t.scenario.dump()), "bench").at(0);
+    fb::RunOptions opt;
+    opt.out_dir = f.Path("inprocess");
+    fb::RunScenario(s, opt);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void BM_SweepScaling(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "forcebench-bench-sweep";
   std::filesystem::remove_all(dir);
@@ -64,20 +80,21 @@ void BM_SweepScaling(benchmark::State& state) {
   const fb::SweepFolder f{(dir / spec.name).string()};
   fb::WriteTaskList(f, spec, tasks);
   const double n = static_cast<double>(tasks.size());
-  double j1 = 0, j2 = 0, sim = 0;
+  double in = 0, j1 = 0, j2 = 0, sim = 0;
   for (auto _ : state) {
-    const double a = Pass(f, tasks, 1);
+    in += InProcess(f, tasks);
+    j1 += Pass(f, tasks, 1);
     sim += SimulationSeconds(f, tasks);
-    j1 += a;
     j2 += Pass(f, tasks, 2);
   }
   const double it = static_cast<double>(state.iterations());
+  state.counters["run_wall_ms"] = 1e3 * in / (n * it);
+  state.counters["sim_share_pct"] = 100.0 * sim / in;
   state.counters["tasks_per_s_j1"] = n * it / j1;
   state.counters["tasks_per_s_j2"] = n * it / j2;
   state.counters["speedup_j2"] = j1 / j2;
-  state.counters["task_wall_ms"] = 1e3 * j1 / (n * it);
-  state.counters["runner_overhead_ms"] = 1e3 * (j1 - sim) / (n * it);
-  state.counters["runner_overhead_pct"] = 100.0 * (j1 - sim) / j1;
+  state.counters["runner_overhead_ms"] = 1e3 * (j1 - in) / (n * it);
+  state.counters["runner_overhead_pct"] = 100.0 * (j1 - in) / in;
 }
 BENCHMARK(BM_SweepScaling)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
 

@@ -86,11 +86,12 @@ def heatmaps(s, sweep, metric, args, out):
     n = len(panels)
     cols = min(n, 3 if n % 3 == 0 else 2)
     rows_n = math.ceil(n / cols)
-    fig, grid = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.2 * rows_n), squeeze=False)
+    fig, grid = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.2 * rows_n), squeeze=False,
+                             constrained_layout=True)
     vals = [r["metrics"][metric] for r in s["tasks"] if r["metrics"].get(metric) is not None
             and r["outcome"] == "completed"]
     pos = [v for v in vals if v > 0]
-    norm = mcolors.LogNorm(min(pos), max(pos)) if pos and max(pos) / min(pos) > 100 else None
+    norm = mcolors.LogNorm(min(pos), max(pos)) if pos and max(pos) / min(pos) > 20 else None
     mesh = None
     for i, (key, rows) in enumerate(panels.items()):
         ax = grid[i // cols][i % cols]
@@ -139,7 +140,7 @@ def heatmaps(s, sweep, metric, args, out):
             ax.legend(fontsize=7, loc="lower left", framealpha=0.8)
     for j in range(n, rows_n * cols):
         grid[j // cols][j % cols].axis("off")
-    fig.colorbar(mesh, ax=grid.ravel().tolist(), label=metric, shrink=0.9)
+    fig.colorbar(mesh, ax=grid.ravel().tolist(), label=metric, shrink=0.8)
     fig.suptitle("%s: %s" % (s["sweep"], metric))
     fig.savefig(out, dpi=90)
 
