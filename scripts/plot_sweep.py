@@ -159,6 +159,7 @@ def curves(s, sweep, metric, args, out):
         ax.set_xscale("log")
     ax.set_xlabel(ax_x)
     ax.set_ylabel(metric)
+    ax.set_title(s["sweep"])
     ax.legend(fontsize=8)
     fig.savefig(out, dpi=90)
 

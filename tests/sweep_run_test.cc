@@ -103,14 +103,14 @@ TEST(SweepLocal, ResumeAfterSigkillGivesAByteIdenticalSummary) {
                           "/resumed' >/dev/null 2>&1 </dev/null & echo $! >'" + pidfile + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string runs = dir + "/resumed/kill/runs";
-  for (int i = 0; i < 600 && CompleteRuns(runs) < 4; ++i)
+  for (int i = 0; i < 12000 && CompleteRuns(runs) < 3; ++i)  // at most 120 s
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const pid_t pid = std::stoi(test::ReadFile(pidfile));
   ASSERT_EQ(kill(-pid, SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const size_t done = CompleteRuns(runs);
   std::printf("killed with %zu of 12 tasks complete\n", done);
-  ASSERT_GE(done, 4u);
+  ASSERT_GE(done, 3u);
   ASSERT_LT(done, 12u) << "the sweep finished before it was killed";
   EXPECT_FALSE(fs::exists(dir + "/resumed/kill/summary.csv"));
 

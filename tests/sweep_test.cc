@@ -145,6 +145,22 @@ TEST(SweepExpand, IdsDependOnContentNotPosition) {
   EXPECT_DOUBLE_EQ(c[0].scenario["task"]["force_N"].get<double>(), 20.0);
 }
 
+TEST(SweepExpand, InlineBaseScenario) {
+  json j = Sweep({kBd});
+  j["base"] = {{{"scenario",
+                 {{"schema_version", 1},
+                  {"name", "inline"},
+                  {"plant", {{"type", "slider"}}},
+                  {"workpiece", {{"type", "spring_plate"}}},
+                  {"control", {{"controller", {{"type", "hi"}}}}}}}}};
+  const auto t = Expand(j);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1].name, "inline_b_d200");
+  EXPECT_EQ(t[1].base, "inline");
+  EXPECT_DOUBLE_EQ(t[1].scenario["control"]["controller"]["b_d_N_s_per_m"].get<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(t[1].scenario["task"]["force_N"].get<double>(), 30.0);  // a default, filled
+}
+
 TEST(SweepExpand, IntegerAxesRound) {
   const auto t = Expand(Sweep({{{"pointer", "/sensor/delay_ticks"},
                                 {"integer", true},

@@ -4,6 +4,7 @@
 
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -31,6 +32,7 @@ struct SweepArgs {
   bool collect = false;
   bool markdown = false;
   bool quiet = false;
+  bool plot = false;
   int run_task = -1;
   int record_crash = -1;
   int exit_status = 0;
@@ -42,6 +44,19 @@ std::string SelfPath() {
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
   if (n <= 0) throw InputError("cannot find the forcebench executable (/proc/self/exe)");
   return std::string(buf, static_cast<size_t>(n));
+}
+
+// The sweep's figure, by scripts/plot_sweep.py of this source tree (Debian's matplotlib).
+void Plot(const SweepFolder& f, bool quiet) {
+  const std::string script = std::string(FB_MODELS_DIR) + "/../scripts/plot_sweep.py";
+  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
+    std::fprintf(stderr, "forcebench: no figure: needs /usr/bin/python3 and %s\n", script.c_str());
+    return;
+  }
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + f.root + "' '" +
+                          f.Path("figure.png") + "'" + (quiet ? " >/dev/null" : "");
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "forcebench: the figure could not be drawn (%s)\n", cmd.c_str());
 }
 
 int Summarise(const SweepFolder& f, const SweepSpec& spec, const std::vector<SweepTask>& tasks,
@@ -72,7 +87,11 @@ int DoFolder(const SweepArgs& a) {
                       CrashReason(signaled, signaled ? a.exit_status - 128 : a.exit_status));
     return kExitOk;
   }
-  if (a.collect) return Summarise(f, ReadSweepSpec(f), ReadTaskList(f), a.quiet);
+  if (a.collect) {
+    const int rc = Summarise(f, ReadSweepSpec(f), ReadTaskList(f), a.quiet);
+    if (a.plot) Plot(f, a.quiet);
+    return rc;
+  }
   throw InputError(a.target +
                    ": a sweep folder takes --collect (or --run-task I); to run the sweep, "
                    "give its sweep file");
@@ -129,7 +148,9 @@ int DoSweep(const SweepArgs& a) {
   if (!a.quiet)
     std::printf("%d tasks: %d run, %d reused, %d not completed; %.1f s wall at -j %d\n", rep.total,
                 rep.ran, rep.skipped, rep.failed, rep.wall_s, a.jobs);
-  return Summarise(f, spec, tasks, a.quiet);
+  const int rc = Summarise(f, spec, tasks, a.quiet);
+  if (a.plot) Plot(f, a.quiet);
+  return rc;
 }
 
 }  // namespace
@@ -164,6 +185,9 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--slurm-partition", a->slurm.partition, "slurm: partition");
   cmd->add_flag("--markdown", a->markdown, "print the sweep-file reference (Markdown)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
+  cmd->add_flag("--plot", a->plot,
+                "also draw <sweep>/figure.png with scripts/plot_sweep.py (heat map, curves or "
+                "box plots)");
   cmd->add_option("--run-task", a->run_task, "with a sweep folder: run task I here (a worker)");
   cmd->add_option("--record-crash", a->record_crash, "")->group("");
   cmd->add_option("--exit-status", a->exit_status, "")->group("");
