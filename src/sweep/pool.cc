@@ -87,9 +87,11 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
                         const PoolOptions& opt) {
   PoolReport rep;
   rep.total = static_cast<int>(tasks.size());
+  // Hashed once here, not once per forked worker.
+  const std::string& binary = BinaryFingerprint();
   std::vector<const SweepTask*> todo;
   for (const SweepTask& t : tasks) {
-    if (!opt.force && TaskComplete(f, t, BinaryFingerprint()))
+    if (!opt.force && TaskComplete(f, t, binary))
       ++rep.skipped;
     else
       todo.push_back(&t);
