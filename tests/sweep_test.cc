@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "support/test_support.h"
 #include "sweep/expand.h"
+#include "sweep/summary.h"
 #include "sweep/sweep_file.h"
 
 namespace fb {
@@ -232,6 +233,53 @@ TEST(SweepDryRun, PrintsEveryTaskAndWritesNothing) {
   EXPECT_NE(r.out.find("sim-slider-plane-ahi-0.05_sigma0.02_b_d200"), std::string::npos);
   EXPECT_NE(r.out.find("6 tasks, every one validated"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(SweepStability, BuiltInRuleAndVerdictPointer) {
+  const json m = {
+      {"outcome", {{"status", "completed"}}},
+      {"force_true", {{"tracking", {{"max_abs_err_N", 2.5}}}, {"contact_losses", {{"count", 1}}}}},
+      {"stability", {{"verdict", "oscillating"}}}};
+  StabilityRule r;  // max |error| <= 5 N, contact losses not checked
+  EXPECT_TRUE(IsStable(r, m));
+  r.max_abs_err_N = 2.0;
+  EXPECT_FALSE(IsStable(r, m));
+  r.max_abs_err_N = 3.0;
+  r.max_contact_losses = 0;
+  EXPECT_FALSE(IsStable(r, m));
+  json diverged = m;
+  diverged["outcome"]["status"] = "diverged";
+  EXPECT_FALSE(IsStable(StabilityRule{}, diverged));
+  // The same sweep switched to the metrics' own verdict by naming its pointer.
+  const SweepSpec spec = LoadSweepJson(
+      Sweep({kSigma},
+            {{"stability",
+              {{"pointer", "/stability/verdict"}, {"stable_values", {"settled", "oscillating"}}}}}),
+      "t.json");
+  EXPECT_TRUE(IsStable(spec.stability, m));
+  json settled_only = m;
+  settled_only["stability"]["verdict"] = "unstable";
+  EXPECT_FALSE(IsStable(spec.stability, settled_only));
+  EXPECT_FALSE(IsStable(spec.stability, json::object()));  // no verdict: not stable
+}
+
+TEST(SweepSlurmScripts, NoSubmitWritesTheArrayAndCollectScripts) {
+  const std::string dir = test::TempDir("sweep-nosubmit");
+  test::WriteFile(dir + "/s.json", Sweep({kSigma, kBd}).dump());
+  const auto r = test::RunCli("sweep '" + dir +
+                              "/s.json' --backend slurm --no-submit "
+                              "--slurm-limit 3 --slurm-time 00:10:00 --slurm-mem 2G --out '" +
+                              dir + "/out'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = test::ReadFile(dir + "/out/t/slurm/array.sh");
+  for (const char* line :
+       {"#SBATCH --array=0-5%3", "#SBATCH --time=00:10:00", "#SBATCH --mem=2G",
+        "/out/t/slurm/logs/task-%a.out", "--run-task \"$SLURM_ARRAY_TASK_ID\"", "--record-crash"})
+    EXPECT_NE(a.find(line), std::string::npos) << line << "\n" << a;
+  const std::string c = test::ReadFile(dir + "/out/t/slurm/collect.sh");
+  EXPECT_NE(c.find("--collect"), std::string::npos) << c;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/t/summary.csv"));  // nothing ran
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
 }
 
 TEST(SweepDocs, ReferenceMatchesTheCode) {
