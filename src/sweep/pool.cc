@@ -1,6 +1,7 @@
 #include "sweep/pool.h"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,6 +111,8 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
   size_t next = 0;
   int done = 0;
   std::fflush(nullptr);  // nothing buffered may be written twice by a child
+  // Freed heap the workers would otherwise copy page by page on first write (copy-on-write).
+  malloc_trim(0);
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < opt.jobs) {
       const SweepTask* t = todo[next++];
