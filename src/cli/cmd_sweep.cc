@@ -46,9 +46,12 @@ std::string SelfPath() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
-// The sweep's figure, by scripts/plot_sweep.py of this source tree (Debian's matplotlib).
+// The sweep's figure, by scripts/plot_sweep.py of the source tree this binary was built in
+// (build/forcebench -> scripts/plot_sweep.py), with Debian's matplotlib.
 void Plot(const SweepFolder& f, bool quiet) {
-  const std::string script = std::string(FB_MODELS_DIR) + "/../scripts/plot_sweep.py";
+  const std::string script =
+      (std::filesystem::path(SelfPath()).parent_path().parent_path() / "scripts/plot_sweep.py")
+          .string();
   if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
     std::fprintf(stderr, "forcebench: no figure: needs /usr/bin/python3 and %s\n", script.c_str());
     return;
