@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   fb::AddBaselineCommand(app, &exit_code);
   fb::AddCheckCommand(app, &exit_code);
   fb::AddCompareCommand(app, &exit_code);
+  fb::AddSweepCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
