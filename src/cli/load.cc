@@ -12,16 +12,26 @@ std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& arg
   namespace fs = std::filesystem;
   std::vector<std::string> out;
   for (const std::string& a : args) {
-    if (fs::is_directory(a)) {
-      std::vector<std::string> files;
-      for (const auto& e : fs::recursive_directory_iterator(a))
-        if (e.path().extension() == ".json") files.push_back(e.path().string());
-      std::sort(files.begin(), files.end());
-      if (files.empty()) throw InputError(a + ": the folder holds no .json scenario");
-      out.insert(out.end(), files.begin(), files.end());
-    } else {
-      out.push_back(a);
+    // No call here may throw on a user's path (a symlink loop, a name too long, a folder that
+    // cannot be read): each failure is an InputError naming the path.
+    std::error_code ec;
+    if (a.empty()) throw InputError("a scenario argument is empty; expected a file or a folder");
+    if (!fs::is_directory(a, ec)) {
+      out.push_back(a);  // a file, or a path the loader reports as unreadable
+      continue;
     }
+    std::vector<std::string> files;
+    fs::recursive_directory_iterator it(a, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+      // A folder whose name ends in .json is a folder, not a scenario: only regular files count.
+      std::error_code ec2;
+      if (it->path().extension() == ".json" && it->is_regular_file(ec2))
+        files.push_back(it->path().string());
+    }
+    if (ec) throw InputError(a + ": cannot read the folder (" + ec.message() + ")");
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(a + ": the folder holds no .json scenario");
+    out.insert(out.end(), files.begin(), files.end());
   }
   return out;
 }

@@ -1,9 +1,12 @@
-// Numbers as text for messages: the shortest form at a given precision ("0.444", "1e+07", "inf").
+// Text for messages: numbers in their shortest form ("0.444", "1e+07", "inf"), and user text
+// made safe for a one-line message (escaped, bounded).
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 namespace fb {
 
@@ -14,5 +17,16 @@ inline std::string NumberText(double v, int precision = 6) {
   os << v;
   return os.str();
 }
+
+// True when s is well-formed UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
+bool IsValidUtf8(std::string_view s);
+
+// s as it may appear inside a one-line message: control characters (C0, DEL, C1, U+2028/9) as
+// \n, \t, \r or \u00XX, bytes that are not valid UTF-8 as \xNN, and, when the result is longer
+// than max_bytes, its middle replaced by "...". Never contains a newline.
+std::string OneLine(std::string_view s, std::size_t max_bytes = 2000);
+
+// OneLine of s in double quotes, for echoing a user's value or key ("\"ab\\ncd\"").
+std::string Quoted(std::string_view s, std::size_t max_bytes = 60);
 
 }  // namespace fb
