@@ -23,44 +23,83 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
+// What a value is, for a message: bounded, one line, never recursive (a value may be nested
+// deep or hold any text).
 std::string Describe(const json& j) {
-  std::string dump = j.dump();
-  if (dump.size() > 40) dump = dump.substr(0, 37) + "...";
   switch (j.type()) {
     case json::value_t::string:
-      return "the string " + dump;
+      return "the string " + Quoted(j.get_ref<const std::string&>(), 40);
     case json::value_t::boolean:
-      return "the boolean " + dump;
+      return std::string("the boolean ") + (j.get<bool>() ? "true" : "false");
     case json::value_t::null:
       return "null";
     case json::value_t::object:
-      return "an object";
+      return j.empty() ? "an empty object" : "an object";
     case json::value_t::array:
-      return "an array";
+      return j.empty() ? "an empty array" : "an array";
+    case json::value_t::discarded:
+      return "nothing";
     default:
-      return dump;
+      return j.dump();  // a number
   }
 }
 
 std::string Number(double v) { return NumberText(v); }
 
+// ptr is prefix itself or lies below it.
+bool Covers(const std::string& prefix, const std::string& ptr) {
+  return ptr.compare(0, prefix.size(), prefix) == 0 &&
+         (ptr.size() == prefix.size() || ptr[prefix.size()] == '/');
+}
+
+bool IsVariantsPointer(const std::string& ptr) { return Covers("/variants", ptr); }
+
+// Where a message points. A value a variant brought into the merged document is blamed on
+// /variants/N/...; a value from --set says so.
 class Context {
  public:
   Context(std::string source, const std::vector<Override>& overrides) : source_(std::move(source)) {
-    for (const Override& o : overrides) overridden_.insert(o.pointer);
+    for (const Override& o : overrides) overridden_.push_back(o.pointer);
+  }
+
+  // The same context for the merged document of variant `index`, whose values at the pointers
+  // in `from_variant` (and below them) are the variant's own.
+  Context ForVariant(std::size_t index, std::vector<std::string> from_variant) const {
+    Context c = *this;
+    c.variant_prefix_ = "/variants/" + std::to_string(index);
+    c.from_variant_ = std::move(from_variant);
+    return c;
   }
 
   [[noreturn]] void Fail(const std::string& ptr, const std::string& msg) const {
+    std::string shown = ptr;
+    const auto covered = [&](const std::vector<std::string>& list, const std::string& p) {
+      return std::any_of(list.begin(), list.end(),
+                         [&](const std::string& prefix) { return Covers(prefix, p); });
+    };
+    // A --set outside /variants is applied after the merge: its value wins over the variant's.
+    std::vector<std::string> after_merge;
+    for (const std::string& o : overridden_)
+      if (!IsVariantsPointer(o)) after_merge.push_back(o);
+    if (!variant_prefix_.empty() && !covered(after_merge, ptr) && covered(from_variant_, ptr))
+      shown = variant_prefix_ + ptr;
     std::string m = msg;
-    if (overridden_.count(ptr)) m += " (the value comes from --set " + ptr + ")";
-    throw InputErrorAt(source_, ptr, m);
+    // The value comes from --set when the --set wrote it, or wrote something inside it.
+    for (const std::string& o : overridden_)
+      if (Covers(o, shown) || (!shown.empty() && Covers(shown, o))) {
+        m += " (the value comes from --set " + o + ")";
+        break;
+      }
+    throw InputErrorAt(source_, shown, m);
   }
 
   const std::string& source() const { return source_; }
 
  private:
   std::string source_;
-  std::set<std::string> overridden_;
+  std::vector<std::string> overridden_;
+  std::string variant_prefix_;  // "/variants/N" while validating variant N, else ""
+  std::vector<std::string> from_variant_;
 };
 
 std::string AllowedKeys(const ParamTable& table, const std::vector<std::string>& extra) {
@@ -163,7 +202,7 @@ TypedSection ReadTyped(const Context& cx, const json& doc, const std::string& ke
   if (it == tables.end()) {
     std::string names;
     for (const auto& [n, t] : tables) names += (names.empty() ? "" : ", ") + n;
-    cx.Fail(ptr + "/type", "unknown type \"" + s.type + "\"; expected one of: " + names);
+    cx.Fail(ptr + "/type", "unknown type " + Quoted(s.type) + "; expected one of: " + names);
   }
   s.values = ParamValues::Defaults(it->second);
   ReadTable(cx, obj, it->second, ptr, &s.values, {"type"});
@@ -198,7 +237,7 @@ ControllerSection ReadController(const Context& cx, const json& control, double 
     std::string names;
     for (const ControllerEntry& e : ControllerRegistry())
       names += (names.empty() ? "" : ", ") + e.name;
-    cx.Fail(ptr + "/type", "unknown controller \"" + c.type + "\"; registered: " + names);
+    cx.Fail(ptr + "/type", "unknown controller " + Quoted(c.type) + "; registered: " + names);
   }
   const ParamTable table = entry->params();
   c.values = ParamValues::Defaults(table);
@@ -208,12 +247,18 @@ ControllerSection ReadController(const Context& cx, const json& control, double 
     std::string mode;
     if (FindParam(table, "mode")) {
       mode = c.values.Choice("mode");
-      if (obj.contains("mode") && obj["mode"].is_string()) mode = obj["mode"].get<std::string>();
+      if (obj.contains("mode") && obj["mode"].is_string()) {
+        // A mode that does not exist is the mode's fault, not the preset's.
+        mode = obj["mode"].get<std::string>();
+        const ParamSpec* spec = FindParam(table, "mode");
+        if (std::find(spec->choices.begin(), spec->choices.end(), mode) == spec->choices.end())
+          cx.Fail(ptr + "/mode", Quoted(mode) + " is not allowed; expected " + spec->RangeText());
+      }
     }
     const Preset* preset = FindPreset(c.preset, c.type, mode);
     if (!preset)
-      cx.Fail(ptr + "/preset", "no preset \"" + c.preset + "\" for controller \"" + c.type + "\"" +
-                                   (mode.empty() ? "" : " in mode \"" + mode + "\"") +
+      cx.Fail(ptr + "/preset", "no preset " + Quoted(c.preset) + " for controller \"" + c.type +
+                                   "\"" + (mode.empty() ? "" : " in mode \"" + mode + "\"") +
                                    " (forcebench list shows the presets)");
     for (const PresetValue& pv : preset->values) {
       if (pv.choice.empty())
@@ -250,8 +295,8 @@ std::string ReadName(const Context& cx, const json& j, const std::string& ptr) {
   if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + Describe(j));
   const std::string s = j.get<std::string>();
   if (!IsValidName(s))
-    cx.Fail(ptr, "\"" + s +
-                     "\" is not a valid name; use 1-100 of A-Z a-z 0-9 . _ - "
+    cx.Fail(ptr, Quoted(s) +
+                     " is not a valid name; use 1-100 of A-Z a-z 0-9 . _ - "
                      "starting with a letter or digit");
   return s;
 }
@@ -270,15 +315,23 @@ Scenario Validate(const Context& cx, const json& doc, const std::string& run_nam
   r["schema_version"] = kSchemaVersion;
   r["name"] = s.name;
   if (doc.contains("description")) {
-    if (!doc["description"].is_string()) cx.Fail("/description", "expected a string");
+    if (!doc["description"].is_string())
+      cx.Fail("/description", "expected a string, got " + Describe(doc["description"]));
     s.description = doc["description"].get<std::string>();
+    // Text from a file is UTF-8 by then (the parser checks); text handed in by a caller may
+    // not be, and the resolved echo could not be written.
+    if (!IsValidUtf8(s.description)) cx.Fail("/description", "not valid UTF-8 text");
   }
   r["description"] = s.description;
   if (doc.contains("seed")) {
     const json& j = doc["seed"];
-    if (!j.is_number_unsigned())
-      cx.Fail("/seed", "expected a whole number >= 0, got " + Describe(j));
-    s.seed = j.get<std::uint64_t>();
+    // -0 is a whole number equal to 0 (the parser keeps it as a signed integer).
+    if (j.is_number_unsigned())
+      s.seed = j.get<std::uint64_t>();
+    else if (j.is_number_integer() && j.get<std::int64_t>() == 0)
+      s.seed = 0;
+    else
+      cx.Fail("/seed", "expected a whole number in [0, 18446744073709551615], got " + Describe(j));
   }
   r["seed"] = s.seed;
 
@@ -326,32 +379,76 @@ Scenario Validate(const Context& cx, const json& doc, const std::string& run_nam
 }
 
 // Merges patch into base. An object that names a "type" replaces the base object whole, since
-// its type decides which keys are allowed.
-void MergeInto(json& base, const json& patch) {
+// its type decides which keys are allowed. The pointers (below prefix) whose values the patch
+// set are appended to *replaced.
+void MergeInto(json& base, const json& patch, const std::string& prefix,
+               std::vector<std::string>* replaced) {
   for (auto it = patch.begin(); it != patch.end(); ++it) {
+    const std::string p = prefix + "/" + PointerToken(it.key());
     json& slot = base[it.key()];
-    if (slot.is_object() && it->is_object() && !it->contains("type"))
-      MergeInto(slot, *it);
-    else
+    if (slot.is_object() && it->is_object() && !it->contains("type")) {
+      MergeInto(slot, *it, p, replaced);
+    } else {
       slot = *it;
+      replaced->push_back(p);
+    }
   }
 }
 
+// The reference tokens of a pointer that json_pointer accepted ("/a~1b/0" -> "a/b", "0").
+std::vector<std::string> PointerTokens(const std::string& pointer) {
+  std::vector<std::string> tokens;
+  for (std::size_t pos = 0; pos < pointer.size();) {
+    const std::size_t next = std::min(pointer.find('/', pos + 1), pointer.size());
+    std::string t;
+    for (std::size_t i = pos + 1; i < next; ++i) {
+      if (pointer[i] == '~' && i + 1 < next) {
+        t += pointer[i + 1] == '1' ? '/' : '~';
+        ++i;
+      } else {
+        t += pointer[i];
+      }
+    }
+    tokens.push_back(std::move(t));
+    pos = next;
+  }
+  return tokens;
+}
+
+// Sets the value at o.pointer, creating missing objects on the way (validation then checks
+// every key). An array element is named by its index; the array's size appends.
 void ApplyOverride(const Context& cx, json& doc, const Override& o) {
-  json::json_pointer ptr;
   try {
-    ptr = json::json_pointer(o.pointer);
+    (void)json::json_pointer(o.pointer);
   } catch (const json::exception&) {
     throw InputError("--set " + o.pointer + ": not a JSON pointer (expected /section/key)");
   }
-  if (ptr.empty()) throw InputError("--set: the pointer must name a key, e.g. /task/force_N");
-  // Missing sections on the way are created (validation then checks every key); a value that
-  // is not an object cannot hold a key.
-  for (json::json_pointer p = ptr.parent_pointer(); !p.empty(); p = p.parent_pointer())
-    if (doc.contains(p) && !doc[p].is_object())
-      throw InputError("--set " + o.pointer + ": " + p.to_string() + " is not an object in " +
-                       cx.source());
-  doc[ptr] = o.value;
+  const std::vector<std::string> tokens = PointerTokens(o.pointer);
+  if (tokens.empty()) throw InputError("--set: the pointer must name a key, e.g. /task/force_N");
+  json* node = &doc;
+  std::string at;  // the pointer walked so far
+  for (const std::string& t : tokens) {
+    if (node->is_null()) *node = json::object();
+    if (node->is_object()) {
+      node = &(*node)[t];
+    } else if (node->is_array()) {
+      const std::size_t n = node->size();
+      const bool digits =
+          !t.empty() && t.size() <= 9 && (t == "0" || t[0] != '0') &&
+          std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+      const std::size_t index = digits ? std::stoul(t) : n + 1;
+      if (index > n)
+        throw InputError("--set " + o.pointer + ": " + at + " is an array of " + std::to_string(n) +
+                         " in " + cx.source() + "; expected an index from 0 to " +
+                         std::to_string(n) + " (" + std::to_string(n) + " appends)");
+      if (index == n) node->push_back(json());
+      node = &(*node)[index];
+    } else {
+      throw InputError("--set " + o.pointer + ": " + at + " is not an object in " + cx.source());
+    }
+    at += "/" + PointerToken(t);
+  }
+  *node = o.value;
 }
 
 }  // namespace
@@ -360,14 +457,15 @@ Override ParseOverride(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || text[0] != '/')
     throw InputError("--set " + text + ": expected /json/pointer=VALUE");
+  // Everything in a scenario is UTF-8 text; bytes that are not could not be echoed back.
+  if (!IsValidUtf8(text))
+    throw InputError("--set " + text + ": not valid UTF-8 (a scenario is UTF-8 text)");
   Override o;
   o.pointer = text.substr(0, eq);
   const std::string value = text.substr(eq + 1);
-  try {
-    o.value = json::parse(value);
-  } catch (const json::parse_error&) {
-    o.value = value;  // a bare word is a string
-  }
+  // The value follows the file's rules (no duplicate keys, numbers a double can hold, bounded
+  // nesting); text that is not JSON at all is a bare string.
+  if (!TryParseStrictJson(value, "--set", &o.value, o.pointer)) o.value = value;
   return o;
 }
 
@@ -390,7 +488,7 @@ std::string CheckHeader(const Context& cx, const json& doc) {
             "missing; this forcebench reads schema_version " + std::to_string(kSchemaVersion));
   if (!doc["schema_version"].is_number_integer() ||
       doc["schema_version"].get<long long>() != kSchemaVersion)
-    cx.Fail("/schema_version", "got " + doc["schema_version"].dump() +
+    cx.Fail("/schema_version", "got " + Describe(doc["schema_version"]) +
                                    "; this forcebench reads schema_version " +
                                    std::to_string(kSchemaVersion));
   if (!doc.contains("name")) cx.Fail("/name", "missing; every scenario has a name");
@@ -399,20 +497,43 @@ std::string CheckHeader(const Context& cx, const json& doc) {
 
 }  // namespace
 
-std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& source,
+std::vector<Scenario> LoadScenarioJson(const json& file_doc, const std::string& source,
                                        const std::vector<Override>& overrides,
                                        const std::vector<std::string>& only) {
   Context cx(source, overrides);
+  CheckHeader(cx, file_doc);
+
+  // --set under /variants edits the file's list of variants before the merge, exactly as the
+  // same value in the file would; every other --set applies to each run after the merge, so it
+  // wins over a variant's own value.
+  std::vector<Override> after_merge;
+  json edited;
+  const json* doc_ptr = &file_doc;
+  for (const Override& o : overrides) {
+    if (!IsVariantsPointer(o.pointer)) {
+      after_merge.push_back(o);
+      continue;
+    }
+    if (doc_ptr != &edited) edited = file_doc;
+    doc_ptr = &edited;
+    ApplyOverride(cx, edited, o);
+  }
+  const json& doc = *doc_ptr;
   const std::string name = CheckHeader(cx, doc);
 
   // Each variant is the base with the variant's sections merged in.
-  std::vector<std::pair<std::string, json>> docs;
+  struct Planned {
+    std::string suffix;
+    json doc;
+    Context cx;
+  };
+  std::vector<Planned> docs;
   json base = doc;
   base.erase("variants");
   if (doc.contains("variants")) {
     const json& vars = doc["variants"];
     if (!vars.is_array() || vars.empty())
-      cx.Fail("/variants", "expected a non-empty array of objects");
+      cx.Fail("/variants", "expected a non-empty array of objects, got " + Describe(vars));
     std::set<std::string> seen;
     for (size_t i = 0; i < vars.size(); ++i) {
       const std::string vptr = "/variants/" + std::to_string(i);
@@ -423,6 +544,7 @@ std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& sourc
       if (!seen.insert(vname).second)
         cx.Fail(vptr + "/name", "duplicate variant \"" + vname + "\"");
       json merged = base;
+      std::vector<std::string> from_variant;
       for (auto it = v.begin(); it != v.end(); ++it) {
         if (it.key() == "name") continue;
         const auto& keys = SectionKeys();
@@ -432,24 +554,24 @@ std::vector<Scenario> LoadScenarioJson(const json& doc, const std::string& sourc
                   "unknown key; a variant may set name, description, seed and the sections");
         json patch = json::object();
         patch[it.key()] = it.value();
-        MergeInto(merged, patch);
+        MergeInto(merged, patch, "", &from_variant);
       }
-      docs.emplace_back("-" + vname, std::move(merged));
+      docs.push_back({"-" + vname, std::move(merged), cx.ForVariant(i, std::move(from_variant))});
     }
   } else {
-    docs.emplace_back("", std::move(base));
+    docs.push_back({"", std::move(base), cx});
   }
 
   std::vector<Scenario> out;
-  for (auto& [suffix, d] : docs) {
-    const std::string planned = name + suffix;
-    if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& p) {
-          return fnmatch(p.c_str(), planned.c_str(), 0) == 0;
+  for (Planned& p : docs) {
+    const std::string planned = name + p.suffix;
+    if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& pat) {
+          return fnmatch(pat.c_str(), planned.c_str(), 0) == 0;
         }))
       continue;
-    for (const Override& o : overrides) ApplyOverride(cx, d, o);
+    for (const Override& o : after_merge) ApplyOverride(p.cx, p.doc, o);
     // Overrides may touch the header too (/name, /seed, a key that does not exist): check again.
-    out.push_back(Validate(cx, d, CheckHeader(cx, d) + suffix));
+    out.push_back(Validate(p.cx, p.doc, CheckHeader(p.cx, p.doc) + p.suffix));
   }
   return out;
 }

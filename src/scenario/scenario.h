@@ -53,10 +53,11 @@ struct Override {
 };
 Override ParseOverride(const std::string& text);  // throws InputError
 
-// Loads a scenario file: one scenario, or one per entry of its "variants" list. Overrides are
-// applied to each variant before validation. Throws InputError naming the file and JSON path.
-// only: shell-style patterns (fnmatch) on run names; when non-empty, only the matching runs
-// are validated and returned.
+// Loads a scenario file: one scenario, or one per entry of its "variants" list. Overrides under
+// /variants edit the file's list before the merge, as the same value in the file would; the
+// others are applied to each merged variant before validation (they win over the variant). Throws
+// InputError naming the file and JSON path. only: shell-style patterns (fnmatch) on run names; when
+// non-empty, only the matching runs are validated and returned.
 std::vector<Scenario> LoadScenarioFile(const std::string& path,
                                        const std::vector<Override>& overrides = {},
                                        const std::vector<std::string>& only = {});
