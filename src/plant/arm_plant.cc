@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/errors.h"
 #include "core/text.h"
@@ -21,12 +19,8 @@ constexpr int kMaxReachSamples = 20000;
 
 mjModel* BuildModel(const Scenario& s, const ArmWorkpiece& wp) {
   const std::string file = s.plant.values.Choice("model");
-  const std::string path = ModelsDir() + "/" + file;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return LoadModelFromString(MergeFragment(ss.str(), wp.Fragment()), file);
+  return LoadModelFromString(MergeFragment(ReadModelFile(file), wp.Fragment()), file,
+                             ModelsDir() + "/" + file);
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {

@@ -1,9 +1,11 @@
 #include "plant/model_files.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -16,13 +18,30 @@ std::string ModelsDir() {
   return env && *env ? std::string(env) : std::string(FB_MODELS_DIR);
 }
 
-mjModel* LoadModelFile(const std::string& file) {
+std::string ReadModelFile(const std::string& file) {
+  namespace fs = std::filesystem;
   const std::string path = ModelsDir() + "/" + file;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw InputError(path + ": is a folder, not a model file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return LoadModelFromString(ss.str(), file);
+  if (ec || !in)
+    throw InputError(path + ": model file not found (set FORCEBENCH_MODELS to its folder; " +
+                     (ec ? ec.message() : std::string(std::strerror(errno))) + ")");
+  constexpr std::size_t kMaxBytes = 64u << 20;
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) throw InputError(path + ": larger than 64 MB; not a model file");
+  }
+  if (in.bad()) throw InputError(path + ": cannot read the model file");
+  if (text.empty()) throw InputError(path + ": the model file is empty");
+  return text;
+}
+
+mjModel* LoadModelFile(const std::string& file) {
+  return LoadModelFromString(ReadModelFile(file), file, ModelsDir() + "/" + file);
 }
 
 std::string MjcfNumber(double v) {

@@ -10,6 +10,10 @@ namespace fb {
 // The models folder: $FORCEBENCH_MODELS if set, else the source tree's models/.
 std::string ModelsDir();
 
+// The text of models/<file>; throws InputError naming the path when it is missing, a folder,
+// unreadable, empty or larger than any model (64 MB).
+std::string ReadModelFile(const std::string& file);
+
 // Loads models/<file>; throws InputError naming the path and MuJoCo's message.
 mjModel* LoadModelFile(const std::string& file);
 

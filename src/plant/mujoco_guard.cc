@@ -1,8 +1,10 @@
 #include "plant/mujoco_guard.h"
 
+#include <cctype>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <mutex>
 
@@ -86,21 +88,67 @@ std::string FirstDivergenceWarning(const mjData* d) {
   return "";
 }
 
-mjModel* LoadModelFromString(const std::string& xml, const std::string& name) {
+namespace {
+
+// Stages xml in vfs and parses it, all under the error guard: an mju_error (a size MuJoCo
+// refuses, a failed allocation) longjmps back here. No object with a destructor lives in the
+// guarded region. Returns the model, or null with *err (and *mj_error when MuJoCo raised one).
+mjModel* GuardedLoad(const char* xml, int size, const char* name, mjVFS* vfs, char* err,
+                     int err_size, bool* mj_error) {
+  std::jmp_buf here;
+  std::jmp_buf* outer = g_jump;
+  g_jump = &here;
+  if (setjmp(here) != 0) {
+    g_jump = outer;
+    *mj_error = true;
+    std::snprintf(err, static_cast<size_t>(err_size), "%s", g_error);
+    return nullptr;
+  }
+  mjModel* m = nullptr;
+  if (mj_makeEmptyFileVFS(vfs, name, size) != 0) {
+    std::snprintf(err, static_cast<size_t>(err_size), "cannot stage the model for MuJoCo");
+  } else {
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs, name)], xml, static_cast<size_t>(size));
+    m = mj_loadXML(name, vfs, err, err_size);
+  }
+  g_jump = outer;
+  return m;
+}
+
+// MuJoCo's multi-line message on one line: runs of whitespace become one space.
+std::string OneLineMessage(const char* text) {
+  std::string out;
+  for (const char* p = text; *p; ++p) {
+    const bool space = std::isspace(static_cast<unsigned char>(*p));
+    if (!space)
+      out += *p;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
+                             const std::string& shown) {
   InstallMujocoHandlers();
+  const std::string who = shown.empty() ? name : shown;
+  if (xml.empty()) throw InputError(who + ": the model is empty");
+  if (xml.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
+    throw InputError(who + ": the model is too large");
   // mjVFS is about 2 MB in 2.2.2: keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw InputError(name + ": cannot stage the model for MuJoCo");
-  }
-  const int idx = mj_findFileVFS(vfs.get(), name.c_str());
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), err, sizeof(err));
+  char err[sizeof(g_error)] = "";
+  bool mj_error = false;
+  mjModel* m = GuardedLoad(xml.data(), static_cast<int>(xml.size()), name.c_str(), vfs.get(), err,
+                           sizeof(err), &mj_error);
   mj_deleteVFS(vfs.get());
-  if (!m) throw InputError(name + ": MuJoCo rejected the model: " + err);
+  if (!m)
+    throw InputError(who + ": MuJoCo rejected the model: " +
+                     (err[0] ? OneLineMessage(err) : std::string("no reason given")));
   return m;
 }
 

@@ -26,8 +26,10 @@ int DivergenceWarningCount(const mjData* d);
 // The name of the first counter that is set, e.g. "mjWARN_BADQACC", or "".
 std::string FirstDivergenceWarning(const mjData* d);
 
-// Loads MJCF from a string (as if it were the file `name`); throws InputError with MuJoCo's
-// message on failure.
-mjModel* LoadModelFromString(const std::string& xml, const std::string& name);
+// Loads MJCF from a string (as if it were the file `name`); throws InputError "<shown>: ..."
+// with MuJoCo's message on one line on failure (shown defaults to name). Every MuJoCo call in
+// it runs under the error guard.
+mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
+                             const std::string& shown = "");
 
 }  // namespace fb
