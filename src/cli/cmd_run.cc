@@ -23,6 +23,8 @@ struct RunArgs {
 };
 
 int DoRun(const RunArgs& a) {
+  // An empty --out would put the run folders at the file-system root.
+  if (a.out.empty()) throw InputError("--out: the output folder name is empty (default: results)");
   // Everything is loaded and validated before the first run: bad input writes nothing.
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   const bool tty = isatty(fileno(stderr));

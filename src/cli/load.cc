@@ -23,9 +23,10 @@ std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& arg
     std::vector<std::string> files;
     fs::recursive_directory_iterator it(a, ec), end;
     for (; !ec && it != end; it.increment(ec)) {
-      // A folder whose name ends in .json is a folder, not a scenario: only regular files count.
+      // A folder whose name ends in .json is a folder, not a scenario. Anything else (a file, a
+      // broken link) is kept, and the loader names what is wrong with it.
       std::error_code ec2;
-      if (it->path().extension() == ".json" && it->is_regular_file(ec2))
+      if (it->path().extension() == ".json" && !it->is_directory(ec2))
         files.push_back(it->path().string());
     }
     if (ec) throw InputError(a + ": cannot read the folder (" + ec.message() + ")");

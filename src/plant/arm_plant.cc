@@ -19,8 +19,15 @@ constexpr int kMaxReachSamples = 20000;
 
 mjModel* BuildModel(const Scenario& s, const ArmWorkpiece& wp) {
   const std::string file = s.plant.values.Choice("model");
-  return LoadModelFromString(MergeFragment(ReadModelFile(file), wp.Fragment()), file,
-                             ModelsDir() + "/" + file);
+  const std::string path = ModelsDir() + "/" + file;
+  std::string xml;
+  try {
+    xml = MergeFragment(ReadModelFile(file), wp.Fragment());
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(path, 0) == 0) throw;
+    throw InputError(path + ": " + e.what());  // the workpiece does not fit this model
+  }
+  return LoadModelFromString(xml, file, path);
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
