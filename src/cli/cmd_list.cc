@@ -24,10 +24,13 @@ void PrintTable(const ParamTable& t) {
 void ListScenarios(const std::string& root) {
   namespace fs = std::filesystem;
   std::printf("scenarios (in %s):\n", root.c_str());
-  if (!fs::is_directory(root)) return;
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) return;
   std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  fs::recursive_directory_iterator it(root, ec), end;
+  for (; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".json") files.push_back(it->path().string());
+  if (ec) throw InputError(root + ": cannot read the folder (" + ec.message() + ")");
   std::sort(files.begin(), files.end());
   for (const std::string& f : files) {
     std::string desc;
@@ -80,9 +83,9 @@ void AddListCommand(CLI::App& app, int* exit_code) {
     std::printf("\nmodels (in %s):\n", ModelsDir().c_str());
     namespace fs = std::filesystem;
     std::vector<std::string> models;
-    if (fs::is_directory(ModelsDir()))
-      for (const auto& e : fs::directory_iterator(ModelsDir()))
-        if (e.path().extension() == ".xml") models.push_back(e.path().filename().string());
+    std::error_code ec;
+    for (fs::directory_iterator it(ModelsDir(), ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".xml") models.push_back(it->path().filename().string());
     std::sort(models.begin(), models.end());
     for (const std::string& m : models) std::printf("  %s\n", m.c_str());
     *exit_code = kExitOk;

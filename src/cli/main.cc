@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <new>
 #include <string>
 
@@ -54,6 +55,9 @@ int Run(CLI::App& app, int argc, char** argv, const int& exit_code) {
     return fb::kExitBadInput;
   } catch (const fb::InputError& e) {
     PrintError(e.what());
+    return fb::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    PrintError(e.what());  // a path of the user's or of the environment
     return fb::kExitBadInput;
   } catch (const std::bad_alloc&) {
     PrintError("out of memory");
