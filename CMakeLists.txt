@@ -12,6 +12,7 @@ endif()
 option(FB_WERROR "Treat warnings in forcebench's own code as errors" ON)
 option(FB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FB_BUILD_TESTS "Build the tests" ON)
+option(FB_FUZZ "Build the libFuzzer target scenario_fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,6 +48,15 @@ if(FB_WERROR)
 endif()
 if(FB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FB_FUZZ needs clang (CXX=clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage for libFuzzer and both sanitizers on every library the target links.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -90,6 +100,9 @@ target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 if(FB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Benchmarks (Google Benchmark), built when the library is installed: build/bench/render_bench.

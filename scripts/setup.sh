@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev liblodepng-dev    # off-screen rendering and PNG
   clang-format
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev   # scripts/fuzz.sh (libFuzzer)
   ffmpeg python3-matplotlib        # video and plots
 )
 

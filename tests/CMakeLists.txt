@@ -16,6 +16,11 @@ foreach(src ${test_srcs})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 
+# The fuzz corpus replays through the same entry function as the libFuzzer target.
+# The bad-input suite can write its inputs as fuzz seeds (FORCEBENCH_FUZZ_SEEDS=dir).
+target_sources(fuzz_corpus_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
+target_sources(bad_input_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
+
 # Formatting is part of the tests (STYLE.md: clang-format, Google base, 100 columns).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -12,7 +12,16 @@
 namespace fb::test {
 
 std::string SourceDir() { return FB_SOURCE_DIR; }
-std::string CliPath() { return FB_CLI_PATH; }
+std::string CliPath() {
+  const char* other = std::getenv("FORCEBENCH_TEST_CLI");
+  return other && *other ? other : FB_CLI_PATH;
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -36,10 +45,10 @@ std::string TempDir(const std::string& tag) {
   return tmpl;
 }
 
-CliResult RunCli(const std::string& args) {
+CliResult RunCli(const std::string& args, const std::string& env) {
   const std::string dir = TempDir("cli");
-  const std::string cmd = "cd '" + SourceDir() + "' && '" + CliPath() + "' " + args + " >'" + dir +
-                          "/out' 2>'" + dir + "/err' </dev/null";
+  const std::string cmd = "cd '" + SourceDir() + "' && " + env + " '" + CliPath() + "' " + args +
+                          " >'" + dir + "/out' 2>'" + dir + "/err' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -6,7 +6,7 @@
 namespace fb::test {
 
 std::string SourceDir();  // the repository root
-std::string CliPath();    // build/forcebench
+std::string CliPath();    // build/forcebench, or $FORCEBENCH_TEST_CLI (to try another build)
 std::string ReadFile(const std::string& path);
 void WriteFile(const std::string& path, const std::string& content);
 // A fresh, empty temporary folder for one test.
@@ -18,6 +18,10 @@ struct CliResult {
   std::string err;  // stderr
 };
 // Runs build/forcebench with the arguments (a shell-quoted string), capturing both streams.
-CliResult RunCli(const std::string& args);
+// env: shell variable assignments put before the command, e.g. "FORCEBENCH_MODELS='/x'".
+CliResult RunCli(const std::string& args, const std::string& env = "");
+
+// s in single quotes for a shell command line.
+std::string ShellQuote(const std::string& s);
 
 }  // namespace fb::test
