@@ -1,8 +1,25 @@
 #!/usr/bin/env bash
 # Install what is missing, build, and run every test. ctest's summary line is the verdict.
+# Then a sanitized build (ASan + UBSan, leak check) of the unit tests and the input-boundary
+# tests (bad input through the sanitized CLI, the fuzz corpus replay) runs them once more;
+# scripts/sanitize.sh runs every test that way.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-cd build
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+
+SANITIZED_TESTS=(control_law_test controller_contract_test sensor_model_test metrics_test
+                 arm_kinematics_test mujoco_guard_test scenario_errors_test bad_input_test
+                 fuzz_corpus_test)
+# The same build folder and settings as scripts/sanitize.sh, which then builds only the rest.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFB_SANITIZE=ON \
+  >build-asan-configure.log 2>&1 || { cat build-asan-configure.log; exit 1; }
+cmake --build build-asan -j"$(nproc)" --target forcebench "${SANITIZED_TESTS[@]}"
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
+export LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp"
+for t in "${SANITIZED_TESTS[@]}"; do
+  echo "sanitized: $t"
+  build-asan/tests/"$t" --gtest_brief=1
+done
+echo "sanitized: ${#SANITIZED_TESTS[@]} test programs passed"
