@@ -18,7 +18,14 @@ constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
 std::string BuildMjcf(const Scenario& s, const ArmWorkpiece& wp) {
-  return MergeFragment(ReadModelFile(s.plant.As<ArmParams>().model), wp.Fragment());
+  const std::string file = s.plant.As<ArmParams>().model;
+  const std::string path = ModelsDir() + "/" + file;
+  try {
+    return MergeFragment(ReadModelFile(file), wp.Fragment());
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(path, 0) == 0) throw;
+    throw InputError(path + ": " + e.what());  // the workpiece does not fit this model
+  }
 }
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {

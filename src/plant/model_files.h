@@ -11,10 +11,8 @@ namespace fb {
 // installation the running program belongs to (found from its own path, then from the install
 // prefix it was built for); else the source tree's models/.
 std::string ModelsDir();
-// The text of models/<file>; throws InputError naming the path.
-std::string ReadModelFile(const std::string& file);
-
-// The text of models/<file>; throws InputError naming the path when it cannot be read.
+// The text of models/<file>; throws InputError naming the path when it is missing, a folder,
+// unreadable, empty or larger than any model (64 MB).
 std::string ReadModelFile(const std::string& file);
 
 // Text of v that MuJoCo's parser reads back as exactly the same double (%.17g).

@@ -1,9 +1,11 @@
 #include "plant/mujoco_guard.h"
 
+#include <cctype>
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <mutex>
 
@@ -106,20 +108,43 @@ std::string FirstDivergenceWarning(const mjData* d) {
   return "";
 }
 
-mjModel* LoadModelFromString(const std::string& xml, const std::string& name) {
+namespace {
+
+// MuJoCo's multi-line message on one line: runs of whitespace become one space.
+std::string OneLineMessage(const char* text) {
+  std::string out;
+  for (const char* p = text; *p; ++p) {
+    const bool space = std::isspace(static_cast<unsigned char>(*p));
+    if (!space)
+      out += *p;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
+                             const std::string& shown) {
+  const std::string who = shown.empty() ? name : shown;
+  if (xml.empty()) throw InputError(who + ": the model is empty");
+  if (xml.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
+    throw InputError(who + ": the model is too large");
   // mjVFS is about 2 MB in 2.2.2: keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
   mjVFS* v = vfs.get();
   const char* file = name.c_str();
   const int size = static_cast<int>(xml.size());
   int staged = -1;
-  CallMujoco(name + ": staging the model", [v, file, size, &staged] {
+  CallMujoco(who + ": staging the model", [v, file, size, &staged] {
     mj_defaultVFS(v);
     staged = mj_makeEmptyFileVFS(v, file, size);
   });
   if (staged != 0) {
     mj_deleteVFS(v);
-    throw InputError(name + ": cannot stage the model for MuJoCo");
+    throw InputError(who + ": cannot stage the model for MuJoCo");
   }
   std::memcpy(v->filedata[mj_findFileVFS(v, file)], xml.data(), xml.size());
   char err[1000] = "";
@@ -128,8 +153,10 @@ mjModel* LoadModelFromString(const std::string& xml, const std::string& name) {
   const bool ok =
       TryMujoco([v, file, &err, &m] { m = mj_loadXML(file, v, err, sizeof(err)); }, &raised);
   mj_deleteVFS(v);
-  if (!ok) throw MujocoError(name + ": mj_loadXML: MuJoCo error: " + raised);
-  if (!m) throw InputError(name + ": MuJoCo rejected the model: " + err);
+  if (!ok) throw MujocoError(who + ": mj_loadXML: MuJoCo error: " + OneLineMessage(raised.c_str()));
+  if (!m)
+    throw InputError(who + ": MuJoCo rejected the model: " +
+                     (err[0] ? OneLineMessage(err) : std::string("no reason given")));
   return m;
 }
 

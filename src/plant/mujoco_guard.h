@@ -71,9 +71,11 @@ int DivergenceWarningCount(const mjData* d);
 // The name of the first counter that is set, e.g. "mjWARN_BADQACC", or "".
 std::string FirstDivergenceWarning(const mjData* d);
 
-// Loads MJCF from a string (as if it were the file `name`); throws InputError with MuJoCo's
-// message on failure. Thread-safe: the text goes through a private VFS, and MuJoCo serialises
-// its parser internally.
-mjModel* LoadModelFromString(const std::string& xml, const std::string& name);
+// Loads MJCF from a string (as if it were the file `name`); throws InputError "<shown>: ..."
+// with MuJoCo's message on one line on failure (shown defaults to name). Thread-safe: the text
+// goes through a private VFS, every MuJoCo call runs under the error guard, and MuJoCo
+// serialises its parser internally.
+mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
+                             const std::string& shown = "");
 
 }  // namespace fb

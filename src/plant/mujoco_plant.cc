@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/ticks.h"
 #include "plant/mjcf_writeback.h"
+#include "plant/model_files.h"
 #include "plant/mujoco_guard.h"
 
 namespace fb {
@@ -77,7 +78,7 @@ void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
 MujocoPlant::MujocoPlant(std::string mjcf, std::string model_name, double period_s,
                          double timestep_s, int integrator)
     : model_name_(std::move(model_name)), model_xml_(std::move(mjcf)), period_s_(period_s) {
-  m_.reset(LoadModelFromString(model_xml_, model_name_));
+  m_.reset(LoadModelFromString(model_xml_, model_name_, ModelsDir() + "/" + model_name_));
   mjModel* m = m_.get();
   mjModel* base = nullptr;
   CallMujoco(model_name_ + ": mj_copyModel", [m, &base] { base = mj_copyModel(nullptr, m); });
