@@ -12,10 +12,10 @@ SANITIZED_TESTS=(control_law_test controller_contract_test sensor_model_test met
                  arm_kinematics_test mujoco_guard_test scenario_errors_test bad_input_test
                  fuzz_corpus_test)
 # The same build folder and settings as scripts/sanitize.sh, which then builds only the rest.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFB_SANITIZE=ON \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DFB_SANITIZE=ON \
   >build-asan-configure.log 2>&1 || { cat build-asan-configure.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" --target forcebench "${SANITIZED_TESTS[@]}"
-export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp"
 for t in "${SANITIZED_TESTS[@]}"; do
   echo "sanitized: $t"

@@ -29,7 +29,8 @@ TEST(Run, WritesTheCompleteResultFolder) {
        {"scenario.resolved.json", "model.xml", "metrics.json", "timeseries.csv", "run.log"})
     EXPECT_TRUE(fs::is_regular_file(dir + "/" + f)) << f;
   for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_NE(e.path().extension(), ".tmp") << "no temporary file is left behind";
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+        << "no temporary file is left behind: " << e.path();
   const std::string csv = test::ReadFile(dir + "/timeseries.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header.rfind("t_s,f_true_N,f_meas_N,f_d_N,x_d_m,z_d_m,x_c_m,z_c_m,x_m,z_m,", 0), 0u)

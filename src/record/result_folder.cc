@@ -1,5 +1,10 @@
 #include "record/result_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,8 +15,18 @@
 
 namespace fb {
 
+namespace {
+
+// A temporary name no other writer uses: this process, and a counter for its threads.
+std::string TempName(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  return path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(++counter);
+}
+
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = TempName(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
@@ -35,17 +50,26 @@ ResultFolder::ResultFolder(std::string dir) : dir_(std::move(dir)) {
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_))
     throw InputError(dir_ + ": cannot create the output folder (" + ec.message() + ")");
-  // Probe: can we create files here?
-  const std::string probe = Path(".forcebench-write-probe");
-  {
-    std::ofstream out(probe);
-    if (!out) throw InputError(dir_ + ": the output folder is not writable");
+  // The lock file is the write probe too. The lock is held while this object lives, so
+  // writers of the same run (several processes or threads) take turns: each writes its whole
+  // result, and the last one's stands, never a mix of two.
+  lock_fd_ = open(Path(".forcebench.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    throw InputError(dir_ + ": the output folder is not writable (" + std::strerror(errno) + ")");
+  while (flock(lock_fd_, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    const std::string why = std::strerror(errno);
+    close(lock_fd_);
+    throw InputError(dir_ + ": cannot lock the output folder (" + why + ")");
   }
-  std::remove(probe.c_str());
   fs::remove(Path("metrics.json"), ec);
-  if (fs::exists(Path("metrics.json")))
+  if (fs::exists(Path("metrics.json"))) {
+    close(lock_fd_);
     throw InputError(Path("metrics.json") + ": cannot remove the stale result");
+  }
 }
+
+ResultFolder::~ResultFolder() { close(lock_fd_); }  // closing releases the lock
 
 void ResultFolder::Write(const std::string& file, const std::string& content) const {
   WriteFileAtomic(Path(file), content);

@@ -1,20 +1,26 @@
-// A run's result folder (SPEC §8). Every file is written under a temporary name and renamed,
-// so the folder never holds a half-written file; metrics.json is written last and marks the
-// run complete (a stale one is removed first).
+// A run's result folder (SPEC §8). Every file is written under a temporary name unique to the
+// writer and renamed, so the folder never holds a half-written file; metrics.json is written
+// last and marks the run complete (a stale one is removed first). Several processes may write
+// the same run into one folder at once: a ResultFolder holds the folder's lock (flock on
+// .forcebench.lock) while it lives, so they take turns and the last complete result stands.
 #pragma once
 
 #include <string>
 
 namespace fb {
 
-// Writes content to path via path + ".tmp" and rename(2). Throws InputError naming the path.
+// Writes content to path via a temporary name unique to this process and thread, and
+// rename(2). Throws InputError naming the path.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 class ResultFolder {
  public:
-  // Creates dir (and parents) and checks that it can be written; removes a stale metrics.json.
-  // Throws InputError naming the folder when it cannot be created or written.
+  // Creates dir (and parents), waits for its lock, and removes a stale metrics.json. Throws
+  // InputError naming the folder when it cannot be created, written or locked.
   explicit ResultFolder(std::string dir);
+  ~ResultFolder();
+  ResultFolder(const ResultFolder&) = delete;
+  ResultFolder& operator=(const ResultFolder&) = delete;
 
   const std::string& dir() const { return dir_; }
   std::string Path(const std::string& file) const { return dir_ + "/" + file; }
@@ -22,6 +28,7 @@ class ResultFolder {
 
  private:
   std::string dir_;
+  int lock_fd_ = -1;
 };
 
 }  // namespace fb

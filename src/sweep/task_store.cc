@@ -144,13 +144,16 @@ void RecordTaskFailure(const SweepFolder& f, const SweepTask& t, const std::stri
 
 int RunTaskHere(const SweepFolder& f, const SweepTask& t) {
   namespace fs = std::filesystem;
-  ResultFolder folder(f.TaskDir(t));  // removes a stale metrics.json
-  std::error_code ec;
-  fs::remove(folder.Path("failure.json"), ec);
-  ordered_json marker;
-  marker["id"] = t.id;
-  marker["binary"] = BinaryFingerprint();
-  folder.Write("task.json", marker.dump(2) + "\n");
+  {
+    // Holds the folder's lock only while marking it: WriteResult takes it again.
+    const ResultFolder folder(f.TaskDir(t));  // removes a stale metrics.json
+    std::error_code ec;
+    fs::remove(folder.Path("failure.json"), ec);
+    ordered_json marker;
+    marker["id"] = t.id;
+    marker["binary"] = BinaryFingerprint();
+    folder.Write("task.json", marker.dump(2) + "\n");
+  }
   try {
     const std::vector<Scenario> s =
         LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name);
