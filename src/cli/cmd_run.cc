@@ -1,6 +1,8 @@
 // forcebench run SCENARIO... : simulate, write results/<run>/, print a summary table.
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 
@@ -22,12 +24,32 @@ struct RunArgs {
   bool quiet = false;
 };
 
+// SIGINT / SIGTERM: the first asks the running simulation to stop at the next tick boundary;
+// a second ends the process at once.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnStopSignal(int sig) {
+  if (g_stop.load()) _exit(128 + sig);
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+void InstallStopHandlers() {
+  struct sigaction sa = {};
+  sa.sa_handler = OnStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
 int DoRun(const RunArgs& a) {
   // An empty --out would put the run folders at the file-system root.
   if (a.out.empty()) throw InputError("--out: the output folder name is empty (default: results)");
   // Everything is loaded and validated before the first run: bad input writes nothing.
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   std::vector<PreparedRun> prepared = PrepareAll(all);
+  InstallStopHandlers();
   const bool tty = isatty(fileno(stderr));
   std::vector<SummaryRow> rows;
   int rc = kExitOk;
@@ -37,6 +59,7 @@ int DoRun(const RunArgs& a) {
     opt.out_dir = a.out;
     opt.frames = a.frames;
     opt.video = a.video;
+    opt.stop = &g_stop;
     if (tty && !a.quiet) {
       opt.progress = [&](Tick k, Tick n) {
         std::fprintf(stderr, "\r[%zu/%zu] %-40s %3d%%", i + 1, all.size(), s.name.c_str(),
@@ -45,8 +68,18 @@ int DoRun(const RunArgs& a) {
       };
     }
     RunResult r = Simulate(prepared[i], opt);
-    WriteResult(s, r, a.out);
     if (tty && !a.quiet) std::fprintf(stderr, "\r\033[K");
+    if (r.outcome == Outcome::kInterrupted || g_stop.load()) {
+      // Nothing of an interrupted run is written: its folder holds no metrics.json from it.
+      const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+      std::fprintf(stderr,
+                   "forcebench: interrupted by %s during run %s (%s); its results were not "
+                   "written, %zu later run(s) skipped\n",
+                   sig == SIGTERM ? "SIGTERM" : "SIGINT", s.name.c_str(), r.reason.c_str(),
+                   all.size() - i - 1);
+      return 128 + sig;
+    }
+    WriteResult(s, r, a.out);
     if (!a.quiet)
       std::fprintf(stderr, "[%zu/%zu] %s: %s (%.2f s wall) -> %s\n", i + 1, all.size(),
                    s.name.c_str(), OutcomeName(r.outcome), r.timing.wall_time_s, r.dir.c_str());
