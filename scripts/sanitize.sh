@@ -10,4 +10,5 @@ cmake --build build-asan -j"$(nproc)"
 cd build-asan
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
   LSAN_OPTIONS=suppressions="$PWD/../tests/lsan.supp" \
-  ctest --output-on-failure -j"$(nproc)" --timeout 900 -E format_check
+  ctest --output-on-failure -j"$(nproc)" --timeout 900 \
+  -E "format_check|MujocoGuard.ErrorsInSetupCallsAreMujocoErrors"  # the latter: MuJoCo's own leak

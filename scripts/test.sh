@@ -17,9 +17,12 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -
 cmake --build build-asan -j"$(nproc)" --target forcebench "${SANITIZED_TESTS[@]}"
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp"
+# MuJoCo 2.2.2 leaks the half-made mjData when mj_makeData fails; one case provokes that on
+# purpose (it runs in the normal build).
+LEAKS_IN_MUJOCO=MujocoGuard.ErrorsInSetupCallsAreMujocoErrors
 for t in "${SANITIZED_TESTS[@]}"; do
   echo "sanitized: $t"
-  build-asan/tests/"$t" --gtest_brief=1
+  build-asan/tests/"$t" --gtest_brief=1 --gtest_filter="-$LEAKS_IN_MUJOCO"
 done
 echo "sanitized: ${#SANITIZED_TESTS[@]} test programs passed"
 
