@@ -1,11 +1,16 @@
-// Rendering and PNG-encoding speed (issue 4: target >= 20 frames/s end to end at 640x480).
+// Rendering and PNG-encoding speed (issue 4: target >= 20 frames/s end to end at 640x480) and
+// what key frames cost a suite (issue 13):
+//   build/bench/render_bench --benchmark_filter=KeyFramesCost
 //   build/bench/render_bench                       all benchmarks
 //   build/bench/render_bench --benchmark_filter=EndToEnd
 // BM_EndToEnd is the number that counts: a real run writing a frame at every control tick,
 // simulation + rendering + encoding + atomic writes, frames per second of wall time.
 #include <benchmark/benchmark.h>
 #include <lodepng.h>
+#include <sys/resource.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -178,6 +183,81 @@ void BM_EndToEnd(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(frames) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_EndToEnd)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
+
+// What key frames add to a suite's wall time (issue 13; target <= 10 % on the tape suite):
+// each run of the suite with key frames off and on, interleaved (the order alternating per
+// round), Prepare + Simulate + WriteResult each. Counters: the suite's wall seconds off and on,
+// key_frames_pct = on/off - 1 (min and median over rounds), and the same from process CPU time
+// (user + system, all threads: rendering's encoders included), which a shared machine disturbs
+// less. Arg: 0 paper-sim (15 slider runs), 1 arm-sim (15 arm runs), 2 paper-exp (one run per
+// support, DAHI exp: the tape suite's 15 runs all last 50 s, so three stand for it).
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void BM_KeyFramesCost(benchmark::State& state) {
+  const std::string root = std::string(FB_SOURCE_DIR) + "/scenarios/";
+  std::vector<fb::Scenario> suite;
+  const int which = static_cast<int>(state.range(0));
+  for (const char* f : {"plane.json", "slope.json", "sine.json"}) {
+    if (which == 2) break;
+    const std::string file = root + (which == 0 ? "paper-sim/" : "arm-sim/") + f;
+    for (fb::Scenario& sc : fb::LoadScenarioFile(file, {}, {})) suite.push_back(std::move(sc));
+  }
+  if (which == 2)
+    for (const char* f : {"clamped.json", "elastic.json", "moving_elastic.json"})
+      suite.push_back(fb::LoadScenarioFile(root + "paper-exp/" + f, {}, {"*-dahi-exp"}).at(0));
+  const std::string dir = BenchDir("keyframes");
+  std::vector<double> wall_pct, cpu_pct;
+  double wall_off = 0, wall_on = 0;
+  int round = 0;
+  for (auto _ : state) {
+    double w[2] = {0, 0}, c[2] = {0, 0};
+    for (const fb::Scenario& sc : suite)
+      for (int j = 0; j < 2; ++j) {
+        const int on = (j + round) % 2;
+        fb::RunOptions opt;
+        opt.out_dir = dir + (on ? "/on" : "/off");
+        opt.key_frames = on == 1;
+        const double c0 = CpuSeconds();
+        const auto t0 = std::chrono::steady_clock::now();
+        fb::RunScenario(sc, opt);
+        w[on] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        c[on] += CpuSeconds() - c0;
+      }
+    wall_pct.push_back(100.0 * (w[1] / w[0] - 1.0));
+    cpu_pct.push_back(100.0 * (c[1] / c[0] - 1.0));
+    wall_off += w[0];
+    wall_on += w[1];
+    ++round;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["runs"] = static_cast<double>(suite.size());
+  state.counters["suite_wall_off_s"] = wall_off / n;
+  state.counters["suite_wall_on_s"] = wall_on / n;
+  state.counters["key_frames_pct_min"] = *std::min_element(wall_pct.begin(), wall_pct.end());
+  state.counters["key_frames_pct_median"] = Median(wall_pct);
+  state.counters["key_frames_cpu_pct_min"] = *std::min_element(cpu_pct.begin(), cpu_pct.end());
+  state.counters["key_frames_cpu_pct_median"] = Median(cpu_pct);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_KeyFramesCost)
+    ->ArgName("suite")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, run the paper's scenario suites and print
-# their summary tables. Results land in results/<run>/.
+# their summary tables. Results land in results/<run>/, each with its key frames and
+# contact_sheet.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -17,3 +18,12 @@ build/forcebench compare results results --prefix sim-arm- sim-slider-
 echo
 echo "== paper experiment suite (paper §V): the arm on the steel tape, f_d = 3 N, 50 s each =="
 build/forcebench run scenarios/paper-exp/ --out results
+echo
+echo "== key frames: results/<run>/key_frames/<moment>.png and results/<run>/contact_sheet.png =="
+n=$(find results -mindepth 2 -maxdepth 2 -name contact_sheet.png | wc -l)
+if [ "$n" -gt 0 ]; then
+  echo "$n contact sheets, e.g. results/sim-slider-plane-dahi-exp/contact_sheet.png," \
+    "results/sim-arm-sine-dahi-exp/contact_sheet.png, results/exp-clamped-dahi-exp/contact_sheet.png"
+else
+  echo "no contact sheets: this build has no off-screen rendering (see above)"
+fi

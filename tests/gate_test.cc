@@ -50,15 +50,15 @@ TEST(GateResults, LoadsRunFoldersOfSchema1And2) {
 
 TEST(GateResults, RejectsUnknownSchemaAndDuplicateNames) {
   RunSet runs;
-  json m = {{"schema_version", 3}, {"name", "x"}};
+  json m = {{"schema_version", 4}, {"name", "x"}};
   EXPECT_THROW(
       {
         try {
           AddRun(runs, m, "r/x/metrics.json");
         } catch (const InputError& e) {
           EXPECT_STREQ(e.what(),
-                       "r/x/metrics.json: /schema_version: expected metrics schema_version 1 or "
-                       "2, got 3");
+                       "r/x/metrics.json: /schema_version: expected metrics schema_version 1, 2 "
+                       "or 3, got 4");
           throw;
         }
       },

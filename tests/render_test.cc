@@ -15,12 +15,9 @@
 #include "runner/run.h"
 #include "runner/schema.h"
 #include "scenario/scenario.h"
+#include "support/image.h"
 #include "support/mujoco_test.h"
 #include "support/test_support.h"
-
-#if FB_HAVE_RENDER
-#include <lodepng.h>
-#endif
 
 namespace fb {
 namespace {
@@ -65,33 +62,9 @@ TEST(FrameSchedule, FrameTimesComeFromTheTickCount) {
 
 #if FB_HAVE_RENDER
 
-struct Image {
-  std::vector<unsigned char> rgb;
-  unsigned w = 0, h = 0;
-  const unsigned char* At(int col, int row) const { return &rgb[3 * (row * w + col)]; }
-};
-
-Image ReadPng(const std::string& path) {
-  Image im;
-  unsigned char* px = nullptr;
-  const unsigned err = lodepng_decode24_file(&px, &im.w, &im.h, path.c_str());
-  EXPECT_EQ(err, 0u) << path << ": " << lodepng_error_text(err);
-  if (!err) im.rgb.assign(px, px + 3 * im.w * im.h);
-  std::free(px);
-  return im;
-}
-
-// Mean colour of the (2r+1)^2 window around (col, row).
-std::vector<double> MeanColour(const std::vector<unsigned char>& rgb, int w, int col, int row,
-                               int r) {
-  std::vector<double> c(3, 0.0);
-  int n = 0;
-  for (int y = row - r; y <= row + r; ++y)
-    for (int x = col - r; x <= col + r; ++x, ++n)
-      for (int k = 0; k < 3; ++k) c[k] += rgb[3 * (y * w + x) + k];
-  for (double& v : c) v /= n;
-  return c;
-}
+using test::Image;
+using test::MeanColour;
+using test::ReadPng;
 
 RunResult RunTo(const Scenario& s, const std::string& out, bool frames) {
   RunOptions opt;

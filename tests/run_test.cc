@@ -40,7 +40,7 @@ TEST(Run, WritesTheCompleteResultFolder) {
   const json m = json::parse(test::ReadFile(dir + "/metrics.json"));
   EXPECT_EQ(m["outcome"]["status"], "completed");
   EXPECT_GT(m["force_true"]["contact"]["peak_force_N"].get<double>(), 30.0);
-  EXPECT_EQ(m["schema_version"], 2);
+  EXPECT_EQ(m["schema_version"], 3);
   EXPECT_GT(m["timing"]["steps_per_second"].get<double>(), 0.0);
   EXPECT_GT(m["timing"]["real_time_factor"].get<double>(), 0.0);
   EXPECT_EQ(m["mujoco_warnings"]["count"], 0);

@@ -77,8 +77,13 @@ int DoCheck(const CheckArgs& a) {
       figures.push_back({fs::path(f).stem().string(), RelativeTo(f, a.html)});
     }
     for (const auto& [run, dir] : folders) {
-      const fs::path sheet = fs::path(dir) / "frames" / "contact_sheet.png";
-      if (fs::is_regular_file(sheet)) sheets.push_back({run, RelativeTo(sheet.string(), a.html)});
+      // The key frames' sheet, else that of the full frame sequence.
+      for (const fs::path& sheet :
+           {fs::path(dir) / "contact_sheet.png", fs::path(dir) / "frames" / "contact_sheet.png"})
+        if (fs::is_regular_file(sheet)) {
+          sheets.push_back({run, RelativeTo(sheet.string(), a.html)});
+          break;
+        }
     }
     WriteText(a.html, gate::Html(report, figures, sheets));
   }

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/summary.h"
 #include "core/errors.h"
+#include "record/renderer.h"
 #include "runner/run.h"
 
 namespace fb {
@@ -21,6 +22,7 @@ struct RunArgs {
   std::string out = "results";
   bool frames = false;
   bool video = false;
+  bool no_key_frames = false;
   bool quiet = false;
 };
 
@@ -50,6 +52,11 @@ int DoRun(const RunArgs& a) {
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   std::vector<PreparedRun> prepared = PrepareAll(all);
   InstallStopHandlers();
+  // A build without rendering says so once, not once a run.
+  if (!RenderingAvailable() && !a.no_key_frames && !a.quiet)
+    std::fprintf(stderr,
+                 "forcebench: this build has no off-screen rendering (OSMesa): no key frames "
+                 "are written\n");
   const bool tty = isatty(fileno(stderr));
   std::vector<SummaryRow> rows;
   int rc = kExitOk;
@@ -59,6 +66,7 @@ int DoRun(const RunArgs& a) {
     opt.out_dir = a.out;
     opt.frames = a.frames;
     opt.video = a.video;
+    opt.key_frames = !a.no_key_frames;
     opt.stop = &g_stop;
     if (tty && !a.quiet) {
       opt.progress = [&](Tick k, Tick n) {
@@ -117,6 +125,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--frames", args->frames, "write rendered PNG frames into <run>/frames/");
   cmd->add_flag("--video", args->video,
                 "also assemble the frames into <run>/video.mp4 (needs ffmpeg on PATH)");
+  cmd->add_flag("--no-key-frames", args->no_key_frames,
+                "do not render the key frames (key_frames/, contact_sheet.png) of each run");
   cmd->add_flag("-q,--quiet", args->quiet, "print only the summary table");
   cmd->callback([args, exit_code] { *exit_code = DoRun(*args); });
 }

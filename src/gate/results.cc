@@ -12,9 +12,9 @@ namespace fs = std::filesystem;
 void AddRun(RunSet& runs, const nlohmann::json& m, const std::string& source) {
   if (!m.is_object()) throw InputError(source + ": a metrics document must be a JSON object");
   const auto v = m.find("schema_version");
-  if (v == m.end() || !v->is_number_integer() || (*v != 1 && *v != 2))
+  if (v == m.end() || !v->is_number_integer() || *v < 1 || *v > 3)
     throw InputErrorAt(source, "/schema_version",
-                       "expected metrics schema_version 1 or 2, got " +
+                       "expected metrics schema_version 1, 2 or 3, got " +
                            (v == m.end() ? std::string("none") : v->dump()));
   const auto name = m.find("name");
   if (name == m.end() || !name->is_string() || name->get<std::string>().empty())

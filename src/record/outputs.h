@@ -8,6 +8,7 @@
 namespace fb {
 
 struct OutputParams {
+  bool key_frames = true;
   bool frames = false;
   double frames_per_s = 20.0;
   int frames_width_px = 640;
@@ -19,6 +20,10 @@ struct OutputParams {
 
   template <class V>
   void Visit(V& v) {
+    v(key_frames, Flag("key_frames",
+                       "render key frames (first contact, peak force, tracking start, largest "
+                       "error, end) into key_frames/ and contact_sheet.png after the run; off: "
+                       "forcebench run --no-key-frames; sweeps are off unless they set it"));
     v(frames, Flag("frames", "write rendered PNG frames (also: forcebench run --frames)"));
     v(frames_per_s, Number("frames_per_s", 0.01, 1000.0,
                            "frames per second of simulated time; at most one per control tick"));

@@ -3,6 +3,7 @@
 #if !FB_HAVE_RENDER
 
 #include "core/errors.h"
+#include "record/key_frames.h"
 #include "record/renderer.h"
 
 namespace fb {
@@ -33,6 +34,12 @@ void FrameRecorder::RenderTo(const mjData*, const FrameText&, std::vector<unsign
 bool FrameRecorder::Project(const mjData*, const double*, double*, double*) const { return false; }
 
 std::vector<unsigned char> EncodePngFast(const unsigned char*, int, int) { throw InputError(kWhy); }
+
+KeyFrames RenderKeyFrames(const mjModel*, const std::string&, const FrameSettings&,
+                          const std::vector<KeyFrameSource>&, const ForceTrace&,
+                          const SheetCaption&) {
+  throw InputError(kWhy);
+}
 
 std::string AssembleVideo(const std::string&, double, const std::string&) {
   return "no video: this forcebench was built without off-screen rendering";

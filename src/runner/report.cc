@@ -73,7 +73,9 @@ ordered_json StabilityJson(const Stability& s) {
   return o;
 }
 
-MetricsConfig ConfigOf(const Scenario& s) {
+}  // namespace
+
+MetricsConfig MetricsConfigOf(const Scenario& s) {
   const double duration = s.task.duration_s;
   const double t_track = s.task.tracking_start_s;
   const MetricsParams& mp = s.metrics.As<MetricsParams>();
@@ -86,6 +88,8 @@ MetricsConfig ConfigOf(const Scenario& s) {
   return cfg;
 }
 
+namespace {
+
 // The approach: from the start until the first true contact (all of the contact window when
 // the tool never touched), where |Δf| is as large as it gets.
 Window ApproachOf(const ForceMetrics& truth, const MetricsConfig& cfg) {
@@ -97,7 +101,7 @@ Window ApproachOf(const ForceMetrics& truth, const MetricsConfig& cfg) {
 
 void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
                        RunResult* r) {
-  const MetricsConfig cfg = ConfigOf(s);
+  const MetricsConfig cfg = MetricsConfigOf(s);
   const std::vector<double> t = r->series.Column("t_s");
   const std::vector<double> f_d = r->series.Column("f_d_N");
   const std::vector<double> f_true = r->series.Column("f_true_N");
@@ -117,7 +121,7 @@ void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& teleme
 ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
                          const std::vector<std::string>& effort_names) {
   const double T = s.period_s();
-  const MetricsConfig cfg = ConfigOf(s);
+  const MetricsConfig cfg = MetricsConfigOf(s);
   ordered_json m;
   m["schema_version"] = kMetricsSchemaVersion;
   m["name"] = s.name;
@@ -159,6 +163,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   warn["count"] = r.mujoco_warnings.size();
   warn["messages"] = r.mujoco_warnings;
   m["mujoco_warnings"] = warn;
+  m["key_frames"] = KeyFramesJson(r);
 
   ordered_json c;
   c["forcebench_version"] = kVersion;
@@ -175,6 +180,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   timing["wall_time_s"] = r.timing.wall_time_s;
   timing["steps_per_second"] = r.timing.steps_per_second;
   timing["real_time_factor"] = r.timing.real_time_factor;
+  if (r.key_frames_status == "written") timing["key_frames_wall_time_s"] = r.key_frames.wall_time_s;
   m["timing"] = timing;
   return m;
 }
@@ -194,6 +200,27 @@ ordered_json FramesTimingJson(const FrameStats& f) {
   j["wall_time_s"] = f.wall_time_s;
   j["render_s_per_frame"] = f.render_s_per_frame;
   j["encode_s_per_frame"] = f.encode_s_per_frame;
+  return j;
+}
+
+ordered_json KeyFramesJson(const RunResult& r) {
+  ordered_json j;
+  j["status"] = r.key_frames_status;
+  j["reason"] = r.key_frames_reason;
+  ordered_json list = ordered_json::array();
+  for (const KeyFrame& k : r.key_frames.frames) {
+    ordered_json e;
+    e["moment"] = KeyMomentName(k.moment);
+    e["tick"] = k.tick;
+    e["t_s"] = k.text.t_s;
+    e["f_true_N"] = k.text.f_true_N;
+    e["f_d_N"] = k.text.f_d_N;
+    e["file"] = std::string("key_frames/") + KeyMomentName(k.moment) + ".png";
+    list.push_back(e);
+  }
+  j["frames"] = list;
+  j["contact_sheet"] =
+      r.key_frames.sheet_png.empty() ? ordered_json(nullptr) : ordered_json("contact_sheet.png");
   return j;
 }
 

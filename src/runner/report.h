@@ -14,8 +14,12 @@
 namespace fb {
 
 // Version of the metrics.json layout. 2: timing split from context into its own block; the
-// run's MuJoCo warnings in "mujoco_warnings"; the git revision taken at build time.
-inline constexpr int kMetricsSchemaVersion = 2;
+// run's MuJoCo warnings in "mujoco_warnings"; the git revision taken at build time. 3: the
+// "key_frames" block (moments, ticks, files) and its timing.
+inline constexpr int kMetricsSchemaVersion = 3;
+
+// The metric windows and thresholds of s (SPEC §7).
+MetricsConfig MetricsConfigOf(const Scenario& s);
 
 // Fills r->force_true, r->force_measured, r->stability and r->telemetry from r->series.
 void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
@@ -28,5 +32,9 @@ nlohmann::ordered_json MetricsJson(const Scenario& s, const RunResult& r, int su
 // The frames entries: what was written (context) and how long it took (timing).
 nlohmann::ordered_json FramesContextJson(const FrameStats& f, const std::string& video);
 nlohmann::ordered_json FramesTimingJson(const FrameStats& f);
+
+// The key_frames block: "written" with the moments, or "off" / "unavailable" / "failed" and
+// why (deterministic content; the rendering time goes into timing).
+nlohmann::ordered_json KeyFramesJson(const RunResult& r);
 
 }  // namespace fb

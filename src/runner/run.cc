@@ -11,6 +11,7 @@
 #include "record/outputs.h"
 #include "record/renderer.h"
 #include "record/result_folder.h"
+#include "runner/key_frames.h"
 #include "runner/prepared.h"
 #include "runner/report.h"
 
@@ -46,6 +47,10 @@ std::string ControllerLabel(const Scenario& s) {
   if (!s.controller.mode.empty()) label += " " + s.controller.mode;
   if (!s.controller.preset.empty()) label += " (" + s.controller.preset + ")";
   return label;
+}
+
+bool WantsKeyFrames(const Scenario& s, const RunOptions& opt) {
+  return opt.write && opt.key_frames && s.outputs.As<OutputParams>().key_frames;
 }
 
 bool WantsFrames(const Scenario& s, const RunOptions& opt) {
@@ -101,6 +106,9 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
     folder = std::make_unique<ResultFolder>(opt.out_dir + "/" + s.name);
     frames = MakeFrameRecorder(s, plant, *folder, ticks);
   }
+  std::unique_ptr<KeyMomentStates> key;
+  if (WantsKeyFrames(s, opt))
+    key = std::make_unique<KeyMomentStates>(plant.model(), MetricsConfigOf(s));
   const auto sigma_it = std::find(tel_names.begin(), tel_names.end(), "sigma");
   const std::ptrdiff_t sigma_col = sigma_it == tel_names.end() ? -1 : sigma_it - tel_names.begin();
 
@@ -147,10 +155,10 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
     for (std::size_t i = 0; i < extra_names.size(); ++i) *c++ = extra[i];
     r.series.AddRow(row.data());
     r.end_tick = k;
-    // The frame shows the state at t_k (after tick k-1), read only, with this row's values.
-    if (frames && frames->Due(k))
-      frames->Capture(plant.data(), FrameText{t, pr.f_true_N, in.f_d_N,
-                                              sigma_col >= 0 ? tel[sigma_col] : std::nan("")});
+    // A frame shows the state at t_k (after tick k-1), read only, with this row's values.
+    const FrameText text{t, pr.f_true_N, in.f_d_N, sigma_col >= 0 ? tel[sigma_col] : std::nan("")};
+    if (frames && frames->Due(k)) frames->Capture(plant.data(), text);
+    if (key) key->Observe(k, plant.data(), text);
 
     if (out.status != ControlStatus::kOk) {
       r.outcome = Outcome::kInvalidOutput;
@@ -196,6 +204,8 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   r.model_xml = plant.ModelXml();
 
   ComputeRunMetrics(s, tel_names, &r);
+  if (key && r.outcome != Outcome::kInterrupted)
+    RenderRunKeyFrames(s, ControllerLabel(s), plant, *key, &r);
   r.metrics = MetricsJson(s, r, p.substeps, plant.EffortNames());
   if (frames) {
     r.metrics["context"]["frames"] = FramesContextJson(frame_stats, video);

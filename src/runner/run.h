@@ -15,6 +15,7 @@
 #include "core/ticks.h"
 #include "metrics/force_metrics.h"
 #include "metrics/stability.h"
+#include "record/key_frames.h"
 #include "record/series.h"
 #include "scenario/scenario.h"
 
@@ -28,6 +29,9 @@ struct RunOptions {
   bool write = true;                // false: simulate and compute metrics only
   bool frames = false;              // render frames (also when /outputs/frames is true)
   bool video = false;               // frames plus video.mp4 (also when /outputs/video is true)
+  // Key frames (when /outputs/key_frames is true, rendering is built in and opt.write): false
+  // turns them off for this call (forcebench run --no-key-frames).
+  bool key_frames = true;
   // Called now and then with (tick, total ticks); for a progress line.
   std::function<void(Tick, Tick)> progress;
   // When set and it becomes true, the run stops at the next tick boundary with outcome
@@ -68,6 +72,11 @@ struct RunResult {
   nlohmann::ordered_json metrics;  // metrics.json (SPEC §7)
   std::string dir;                 // the result folder, once written
   long long frames_written = 0;    // PNG frames in <dir>/frames/
+  // Key frames: status "written", "off" (not asked for), "unavailable" (a build without
+  // rendering) or "failed" (reason says why; the run itself stands).
+  KeyFrames key_frames;
+  std::string key_frames_status = "off";
+  std::string key_frames_reason;
   std::vector<std::string> notes;  // for the user, e.g. why there is no video
 };
 
@@ -100,8 +109,9 @@ PreparedRun Prepare(const Scenario& s);
 // output problems (an unwritable frames folder); a PreparedRun is simulated at most once.
 RunResult Simulate(PreparedRun& p, const RunOptions& opt);
 
-// Writes <out_dir>/<name>/: scenario.resolved.json, model.xml, timeseries.csv, run.log and,
-// last, metrics.json. Throws InputError naming the folder when it cannot be written.
+// Writes <out_dir>/<name>/: scenario.resolved.json, model.xml, timeseries.csv, run.log, the key
+// frames (key_frames/<moment>.png, contact_sheet.png; stale ones removed when there are none)
+// and, last, metrics.json. Throws InputError naming the folder when it cannot be written.
 void WriteResult(const Scenario& s, RunResult& r, const std::string& out_dir);
 
 // Prepare, Simulate and (when opt.write) WriteResult in one call.

@@ -96,6 +96,14 @@ std::vector<Scenario> LoadBase(const SweepSpec& spec, size_t bi, const SweepBase
                           spec.source + ": /base/" + std::to_string(bi) + "/scenario", ov, only);
 }
 
+// The sweep's fixed overrides: key frames off (a batch renders no pictures unless the sweep file
+// asks, e.g. "set": {"/outputs/key_frames": true}), then the file's own.
+std::vector<Override> FixedOverrides(const SweepSpec& spec) {
+  std::vector<Override> ov = {{"/outputs/key_frames", false}};
+  ov.insert(ov.end(), spec.set.begin(), spec.set.end());
+  return ov;
+}
+
 }  // namespace
 
 std::vector<json> AxisPoints(const Axis& a) {
@@ -173,7 +181,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
   std::vector<BaseRun> bases;
   for (size_t bi = 0; bi < spec.bases.size(); ++bi) {
     const SweepBase& b = spec.bases[bi];
-    for (const Scenario& s : LoadBase(spec, bi, b, spec.set, b.only))
+    for (const Scenario& s : LoadBase(spec, bi, b, FixedOverrides(spec), b.only))
       bases.push_back({&b, s.name, s.seed});
     if (bases.empty() && !b.only.empty())
       throw InputErrorAt(spec.source, "/base/" + std::to_string(bi) + "/only",
@@ -197,7 +205,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
         t.index = static_cast<int>(tasks.size());
         t.base = b.name;
         t.replicate = r;
-        std::vector<Override> ov = spec.set;
+        std::vector<Override> ov = FixedOverrides(spec);
         std::string name = b.name;
         std::string where;
         if (spec.combine == Combine::kRandom) {

@@ -23,11 +23,46 @@ int FontScaleFor(int height_px) {
 
 constexpr int kWindowPx = 16;  // OSMesa's own framebuffer; frames go to MuJoCo's offscreen one
 
+// One OSMesa context per thread, kept for the next scene on that thread: creating a context
+// and letting llvmpipe compile its shader variants again is most of what a run's few key
+// frames cost. A second scene alive at once on the thread (frames and key frames) makes its
+// own. MuJoCo's render context (per model) is made and freed with each scene as before.
+struct ThreadContext {
+  OSMesaContext ctx = nullptr;
+  bool in_use = false;
+  ~ThreadContext() {
+    if (ctx) OSMesaDestroyContext(ctx);
+  }
+};
+thread_local ThreadContext t_context;
+
+OSMesaContext AcquireContext(bool* cached) {
+  *cached = !t_context.in_use;
+  if (*cached && t_context.ctx) {
+    t_context.in_use = true;
+    return t_context.ctx;
+  }
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (ctx && *cached) {
+    t_context.ctx = ctx;
+    t_context.in_use = true;
+  }
+  return ctx;
+}
+
+void ReleaseContext(OSMesaContext ctx, bool cached) {
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  if (cached)
+    t_context.in_use = false;
+  else
+    OSMesaDestroyContext(ctx);
+}
+
 }  // namespace
 
 GlScene::GlScene(const mjModel* m, int camera_id, int width_px, int height_px, bool contact_forces)
     : m_(m), width_(width_px), height_(height_px) {
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  OSMesaContext ctx = AcquireContext(&cached_);
   if (!ctx) throw InputError("cannot create an OSMesa (software OpenGL) context for rendering");
   osmesa_ = ctx;
   window_buf_.assign(4 * kWindowPx * kWindowPx, 0);
@@ -47,16 +82,14 @@ GlScene::GlScene(const mjModel* m, int camera_id, int width_px, int height_px, b
       &error);
   if (!made) {
     mjv_freeScene(&scn_);
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+    ReleaseContext(ctx, cached_);
     throw MujocoError("MuJoCo cannot make its render context on OSMesa: " + error);
   }
   if (con_.offWidth < width_px || con_.offHeight < height_px) {
     const std::string have = std::to_string(con_.offWidth) + " x " + std::to_string(con_.offHeight);
     mjr_freeContext(&con_);
     mjv_freeScene(&scn_);
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx);
+    ReleaseContext(ctx, cached_);
     throw InputError("the OpenGL off-screen buffer is only " + have + " px");
   }
   CallMujoco("selecting the off-screen buffer", [this] { mjr_setBuffer(mjFB_OFFSCREEN, &con_); });
@@ -85,8 +118,7 @@ GlScene::~GlScene() {
   mjr_freeContext(&con_);
   mjv_freeScene(&scn_);
   // Unbind first: OSMesa frees the framebuffer it made for the context only when released.
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(static_cast<OSMesaContext>(osmesa_));
+  ReleaseContext(static_cast<OSMesaContext>(osmesa_), cached_);
 }
 
 void GlScene::MakeCurrent() {
@@ -110,6 +142,19 @@ void GlScene::Render(const mjData* d, const char* labels, const char* values, un
   CallMujoco("rendering a frame", [this, &viewport, labels, values, rgb] {
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);
     mjr_render(viewport, &scn_, &con_);
+    if (labels) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
+    mjr_readPixels(rgb, nullptr, viewport, &con_);
+  });
+}
+
+void GlScene::RenderPanel(int width_px, int height_px, const float rgb_bg[3], mjvFigure* fig,
+                          const char* labels, const char* values, unsigned char* rgb) {
+  MakeCurrent();
+  const mjrRect viewport = {0, 0, width_px, height_px};
+  CallMujoco("rendering a panel", [this, &viewport, rgb_bg, fig, labels, values, rgb] {
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+    mjr_rectangle(viewport, rgb_bg[0], rgb_bg[1], rgb_bg[2], 1.0f);
+    if (fig) mjr_figure(viewport, fig, &con_);
     if (labels) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
     mjr_readPixels(rgb, nullptr, viewport, &con_);
   });

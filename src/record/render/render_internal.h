@@ -26,6 +26,12 @@ class GlScene {
   // Renders state d (read only) and, when labels is not null, the two-column overlay; reads
   // the frame back into rgb (width*height*3 bytes, bottom row first, as OpenGL stores it).
   void Render(const mjData* d, const char* labels, const char* values, unsigned char* rgb);
+  // Renders a 2D panel of width x height px (at most the off-screen buffer): background colour
+  // rgb_bg, the figure when fig is not null, and the overlay text (labels/values, may be null)
+  // at the top left; reads it back into rgb (bottom row first).
+  void RenderPanel(int width_px, int height_px, const float rgb_bg[3], mjvFigure* fig,
+                   const char* labels, const char* values, unsigned char* rgb);
+  int max_width() const { return con_.offWidth; }
   // Column and row (from the top) of world point p in the frame; false when behind the camera.
   bool Project(const mjData* d, const double p[3], double* col, double* row);
 
@@ -36,6 +42,7 @@ class GlScene {
   const mjModel* m_;
   int width_, height_;
   void* osmesa_ = nullptr;                 // OSMesaContext, kept opaque here
+  bool cached_ = false;                    // the thread's kept context (not destroyed here)
   std::vector<unsigned char> window_buf_;  // OSMesa's (unused) default framebuffer
   mjvScene scn_;
   mjrContext con_;
