@@ -62,10 +62,16 @@ if(FB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# One static library per folder of src/; dependencies point one way (STYLE.md).
+# One static library per folder of src/; dependencies point one way (STYLE.md). RECURSE takes
+# the sources of the subfolders too (plant/: one subfolder per plant, per workpiece and the
+# common MuJoCo plumbing).
 function(fb_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
+  cmake_parse_arguments(ARG "RECURSE" "" "DEPS" ${ARGN})
+  if(ARG_RECURSE)
+    file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
+  else()
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
+  endif()
   add_library(fb_${name} STATIC ${srcs})
   target_include_directories(
     fb_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
@@ -82,8 +88,8 @@ fb_module(control DEPS fb_core Eigen3::Eigen)
 fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)
 fb_module(scenario DEPS fb_core nlohmann_json::nlohmann_json)
-fb_module(plant DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
-# record renders through the MuJoCo error guard of plant/mujoco_guard.h.
+fb_module(plant RECURSE DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
+# record renders through the MuJoCo error guard of plant/mujoco/mujoco_guard.h.
 fb_module(record DEPS fb_core fb_metrics fb_plant nlohmann_json::nlohmann_json Threads::Threads)
 fb_module(gate DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)

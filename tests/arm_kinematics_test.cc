@@ -1,7 +1,7 @@
-// The arm's planar kinematics and rigid-body terms (src/plant/arm_kinematics.h), without MuJoCo:
-// IK against FK over the workspace, the reach and tilt limits by message, the Jacobian, gravity
-// and the mass matrix against independent formulas.
-#include "plant/arm_kinematics.h"
+// The arm's planar kinematics and rigid-body terms (src/plant/arm/arm_kinematics.h), without
+// MuJoCo: IK against FK over the workspace, the reach and tilt limits by message, the Jacobian,
+// gravity and the mass matrix against independent formulas.
+#include "plant/arm/arm_kinematics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// The 2-DOF arm in MuJoCo (src/plant/arm_plant.h): the analytic model against MuJoCo's, the
+// The 2-DOF arm in MuJoCo (src/plant/arm/arm_plant.h): the analytic model against MuJoCo's, the
 // servo's step response, the measured plate stiffness, reach errors by message, the profile
 // geometry, and the paper's claims 1-5 on the arm suite scenarios/arm-sim/ beside the slider's.
 // Every test fails on any MuJoCo warning.
-#include "plant/arm_plant.h"
+#include "plant/arm/arm_plant.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,11 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "plant/registry.h"
-#include "plant/tape_model.h"
+#include "plant/spring_plate/spring_plate.h"
+#include "plant/tape/tape_model.h"
 #include "support/mujoco_test.h"
 #include "support/suite.h"
 #include "support/test_support.h"

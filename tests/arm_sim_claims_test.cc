@@ -4,7 +4,7 @@
 // test).
 #include <gtest/gtest.h>
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "support/suite.h"
 
 namespace fb {

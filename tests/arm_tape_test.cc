@@ -1,9 +1,7 @@
-// The steel tape under the 2-DOF arm (src/plant/arm_tape.h): the arm pressing statically on
-// the tape measures beam theory's stiffness at the contact point, runs start from the gravity
+// The steel tape under the 2-DOF arm (src/plant/tape/tape_workpiece.h): the arm pressing statically
+// on the tape measures beam theory's stiffness at the contact point, runs start from the gravity
 // rest pose, the stage carries the spring base, and paths off the tape are load errors naming
 // their JSON path. Every test fails on any MuJoCo warning.
-#include "plant/arm_tape.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,10 +10,11 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "plant/arm_plant.h"
-#include "plant/mujoco_guard.h"
+#include "plant/arm/arm_plant.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "plant/registry.h"
-#include "plant/tape_probe.h"
+#include "plant/tape/tape_probe.h"
+#include "plant/tape/tape_workpiece.h"
 #include "support/mujoco_test.h"
 #include "support/suite.h"
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "plant/mjcf_writeback.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/mjcf_writeback.h"
+#include "plant/mujoco/mujoco_plant.h"
 #include "plant/registry.h"
-#include "plant/surface.h"
+#include "plant/spring_plate/spring_plate.h"
 #include "runner/reference.h"
 #include "runner/run.h"
 #include "support/suite.h"

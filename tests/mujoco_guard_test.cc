@@ -1,6 +1,6 @@
 // MuJoCo 2.2.2's handlers: errors come back as values, divergence warnings are counted, bad
 // models are clear input errors (STYLE.md, MuJoCo facts).
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 #include <gtest/gtest.h>
 

@@ -13,7 +13,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "support/suite.h"
 
 namespace fb {

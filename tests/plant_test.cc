@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "support/mujoco_test.h"
 #include "support/suite.h"
 

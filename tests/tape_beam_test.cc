@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "core/config.h"
-#include "plant/mujoco_guard.h"
-#include "plant/mujoco_plant.h"
-#include "plant/tape_model.h"
-#include "plant/tape_probe.h"
+#include "plant/mujoco/mujoco_guard.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/tape/tape_model.h"
+#include "plant/tape/tape_probe.h"
 #include "support/mujoco_test.h"
 
 namespace fb {

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "runner/run.h"
 #include "support/suite.h"
 #include "support/test_support.h"

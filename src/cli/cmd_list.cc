@@ -6,7 +6,7 @@
 #include "cli/commands.h"
 #include "cli/reference.h"
 #include "core/errors.h"
-#include "plant/model_files.h"
+#include "plant/mujoco/model_files.h"
 #include "scenario/json_strict.h"
 
 namespace fb {

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "plant/arm_plant.h"
-#include "plant/arm_tape.h"
-#include "plant/slider_plant.h"
+#include "plant/arm/arm_plant.h"
+#include "plant/slider/slider_plant.h"
+#include "plant/tape/tape_workpiece.h"
 
 namespace fb {
 
@@ -12,7 +12,7 @@ const std::vector<SectionType>& PlantTypes() {
   static const std::vector<SectionType> kTypes = {
       SectionOf<SliderParams>("slider",
                               "the paper's §IV reference plant: a tool on a vertical slide"),
-      // src/plant/arm_plant.h explains the servo and the friction map.
+      // src/plant/arm/arm_plant.h explains the servo and the friction map.
       SectionOf<ArmParams>("arm", "the 2-DOF planar arm of SPEC §4"),
   };
   return kTypes;
@@ -23,7 +23,7 @@ const std::vector<SectionType>& WorkpieceTypes() {
       SectionOf<SpringPlateParams>("spring_plate",
                                    "a rigid plate on the spring k_e(t) of eq. 47 (paper §IV)",
                                    CheckSpringPlate),
-      // Declared next to its model in src/plant/tape_params.h.
+      // Declared next to its model in src/plant/tape/tape_params.h.
       SectionOf<TapeParams>("tape", "the steel tape of paper §V on its supports", CheckTape),
   };
   return kTypes;

@@ -1,6 +1,6 @@
 #include "control/registry.h"
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "plant/registry.h"
 #include "record/outputs.h"
 #include "record/renderer.h"

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "record/outputs.h"
 #include "record/renderer.h"
 #include "record/result_folder.h"

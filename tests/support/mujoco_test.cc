@@ -1,6 +1,6 @@
 #include "support/mujoco_test.h"
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 namespace fb::test {
 

@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "record/render/render_internal.h"
 
 namespace fb::render {

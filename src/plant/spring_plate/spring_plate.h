@@ -1,11 +1,17 @@
-// The spring-mounted surface of paper §IV: stiffness k_e(t) (eq. 47) and the surface profile
-// under the path. Pure functions, no MuJoCo.
+// The spring-mounted plate of paper §IV, the workpiece of type spring_plate: its parameters,
+// the stiffness k_e(t) (eq. 47) and the surface profile under the path (pure functions), and
+// the plate as a Workpiece in MuJoCo.
 #pragma once
+
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/section.h"
+#include "plant/mujoco/workpiece.h"
+#include "scenario/scenario.h"
 
 namespace fb {
 
@@ -92,7 +98,40 @@ struct SpringPlateParams {
 // k_e(t) stays positive; the contact time constant is one MuJoCo does not clamp.
 std::string CheckSpringPlate(const SpringPlateParams& p, const SectionContext& cx);
 
-// "<ptr>: <value> is below 2 * timestep_s = <2 dt> (MuJoCo would silently clamp it)" or "".
-std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s);
+// The paper's §IV environment under the arm: a rigid plate on a vertical spring k_e(t) (eq. 47,
+// written into the model before every step), its top face shaped like the profile along x —
+// one box for plane and slope (exact), a row of thin boxes along the sine, each a chord of it
+// (profile_segment_m; the chord error A (2π/λ)² s² / 8 is 1.5 µm at 1 mm). The plate at rest
+// has its top face on the profile, which is 0 at the start of the path; a fixture carries the
+// plate's weight. The plate spans the path plus plate_overhang_m at both ends.
+// The roller-plate contact is frictionless (condim 1): the roller spins freely, so an ideal one
+// feels no tangential force. With friction, the roller touching two adjacent chords at once
+// cannot roll at both contact points and the friction constraints fight (force spikes of up
+// to 8 N and single-tick contact losses at every junction of the sine's boxes).
+class SpringPlate final : public Workpiece {
+ public:
+  // Reads /workpiece (type spring_plate) and the path extent from /task.
+  explicit SpringPlate(const Scenario& s);
+
+  const MjcfFragment& Fragment() const override { return fragment_; }
+  void Bind(mjModel* m, const std::string& model_name) override;
+  void BeforeStep(mjModel* m, mjData* d, double t_s) const override;
+  void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
+  std::string ShapePointer() const override { return "/workpiece/profile"; }
+  const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
+  void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const override;
+  std::string RuntimeNote() const override;
+
+  const SurfaceProfile& profile() const { return profile_; }
+  const SpringStiffness& stiffness() const { return stiffness_; }
+
+ private:
+  SpringPlateParams w_;
+  SpringStiffness stiffness_;
+  SurfaceProfile profile_;
+  MjcfFragment fragment_;
+  int plate_body_ = -1, plate_jnt_ = -1, plate_qpos_ = -1, plate_dof_ = -1;
+  std::vector<std::string> extra_names_;
+};
 
 }  // namespace fb

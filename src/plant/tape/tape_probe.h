@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/tape_params.h"
+#include "plant/tape/tape_params.h"
 
 namespace fb {
 

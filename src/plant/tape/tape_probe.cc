@@ -1,4 +1,4 @@
-#include "plant/tape_probe.h"
+#include "plant/tape/tape_probe.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "plant/mujoco_guard.h"
-#include "plant/mujoco_plant.h"
-#include "plant/tape_model.h"
+#include "plant/mujoco/mujoco_guard.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/tape/tape_model.h"
 
 namespace fb {
 

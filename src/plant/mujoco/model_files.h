@@ -21,4 +21,7 @@ std::string MjcfNumber(double v);
 // mjINT_EULER etc. from "Euler" | "RK4" | "implicit".
 int IntegratorFromName(const std::string& name);
 
+// "<ptr>: <value> is below 2 * timestep_s = <2 dt> (MuJoCo would silently clamp it)" or "".
+std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s);
+
 }  // namespace fb

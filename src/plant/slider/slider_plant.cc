@@ -1,11 +1,11 @@
-#include "plant/slider_plant.h"
+#include "plant/slider/slider_plant.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 namespace fb {
 

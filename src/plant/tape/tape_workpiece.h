@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "plant/arm_workpiece.h"
-#include "plant/tape_model.h"
-#include "plant/tape_params.h"
-#include "plant/tape_probe.h"
+#include "plant/mujoco/workpiece.h"
+#include "plant/tape/tape_model.h"
+#include "plant/tape/tape_params.h"
+#include "plant/tape/tape_probe.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -35,7 +35,7 @@ namespace fb {
 // How far the roller's rim must stay from either end of the tape (the clamp jaws) [m].
 constexpr double kJawClearance_m = 0.01;
 
-class TapeWorkpiece final : public ArmWorkpiece {
+class TapeWorkpiece final : public Workpiece {
  public:
   // Reads /workpiece (type tape) and the path extent from /task; computes the rest pose.
   // Throws InputError when the tape does not settle under gravity.

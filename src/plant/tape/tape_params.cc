@@ -1,9 +1,9 @@
-#include "plant/tape_params.h"
+#include "plant/tape/tape_params.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "plant/surface.h"
+#include "plant/mujoco/model_files.h"
 
 namespace fb {
 

@@ -1,4 +1,4 @@
-#include "plant/mjcf_writeback.h"
+#include "plant/mujoco/mjcf_writeback.h"
 
 #include <mujoco/mjxmacro.h>
 
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "plant/model_files.h"
+#include "plant/mujoco/model_files.h"
 
 namespace fb {
 namespace {

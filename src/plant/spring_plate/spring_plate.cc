@@ -1,15 +1,55 @@
-#include "plant/arm_workpiece.h"
+#include "plant/spring_plate/spring_plate.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/errors.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_plant.h"
+#include "core/text.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_plant.h"
 
 namespace fb {
+
+double SpringStiffness::At(double t_s) const {
+  return mean_N_per_m + amplitude_N_per_m * std::sin(frequency_rad_per_s * t_s);
+}
+
+double SurfaceProfile::HeightAt(double x_m) const {
+  const double s = x_m - start_x_m;
+  switch (type) {
+    case ProfileType::kPlane:
+      return 0.0;
+    case ProfileType::kSlope:
+      return grade * s;
+    case ProfileType::kSine:
+      return amplitude_m * std::sin(2.0 * M_PI * s / wavelength_m);
+  }
+  return 0.0;
+}
+
+const EnumChoice<ProfileType>& SpringPlateParams::ProfileChoice() {
+  static const EnumChoice<ProfileType> kChoice =
+      ChoiceOf<ProfileType>("profile",
+                            {{"plane", ProfileType::kPlane},
+                             {"slope", ProfileType::kSlope},
+                             {"sine", ProfileType::kSine}},
+                            "surface under the path: flat, rising linearly, or sinusoidal");
+  return kChoice;
+}
+
+const std::string& SpringPlateParams::ProfileName() const {
+  return EnumName(ProfileChoice(), profile);
+}
+
+std::string CheckSpringPlate(const SpringPlateParams& p, const SectionContext& cx) {
+  if (p.stiffness_amplitude_N_per_m >= p.stiffness_N_per_m)
+    return "stiffness_amplitude_N_per_m: " + NumberText(p.stiffness_amplitude_N_per_m) +
+           " must be below stiffness_N_per_m (" + NumberText(p.stiffness_N_per_m) +
+           ") so that k_e(t) stays positive";
+  return CheckTimeConstant("contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s);
+}
+
 namespace {
 
 std::string F(double v) { return MjcfNumber(v); }
@@ -18,33 +58,7 @@ std::string F(double v) { return MjcfNumber(v); }
 constexpr double kPlateHalfThickness_m = 0.01;
 constexpr double kPlateHalfWidth_m = 0.04;
 
-void Insert(std::string* host, const std::string& before_tag, std::size_t at,
-            const std::string& text) {
-  if (at == std::string::npos)
-    throw InputError("cannot merge the workpiece: the arm model has no " + before_tag);
-  host->insert(at, text);
-}
-
 }  // namespace
-
-std::string MergeFragment(std::string host, const MjcfFragment& f) {
-  if (!f.worldbody.empty()) Insert(&host, "</worldbody>", host.find("</worldbody>"), f.worldbody);
-  if (!f.defaults.empty()) Insert(&host, "</default>", host.rfind("</default>"), f.defaults);
-  const std::pair<const char*, const std::string*> sections[] = {
-      {"asset", &f.asset},       {"contact", &f.contact},   {"tendon", &f.tendon},
-      {"equality", &f.equality}, {"actuator", &f.actuator}, {"sensor", &f.sensor}};
-  for (const auto& [tag, text] : sections) {
-    if (text->empty()) continue;
-    const std::string close = std::string("</") + tag + ">";
-    const std::size_t at = host.find(close);
-    if (at != std::string::npos)
-      host.insert(at, *text);
-    else
-      Insert(&host, "</mujoco>", host.rfind("</mujoco>"),
-             std::string("  <") + tag + ">\n" + *text + "  " + close + "\n");
-  }
-  return host;
-}
 
 SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.As<SpringPlateParams>()) {
   const TaskParams& t = s.task;

@@ -1,4 +1,4 @@
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 #include <cctype>
 #include <csetjmp>

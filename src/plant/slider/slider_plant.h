@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "plant/mujoco_plant.h"
-#include "plant/surface.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/spring_plate/spring_plate.h"
 #include "scenario/scenario.h"
 
 namespace fb {

@@ -1,4 +1,4 @@
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/mujoco_plant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "core/errors.h"
 #include "core/ticks.h"
-#include "plant/mjcf_writeback.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mjcf_writeback.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 namespace fb {
 namespace {

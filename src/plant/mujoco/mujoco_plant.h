@@ -26,7 +26,7 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
 // mass_kg (call mj_setConst afterwards).
 void SetSubtreeMass(mjModel* m, int body, double mass_kg);
 
-// A plant's model, from MJCF text to what is simulated (see plant/mjcf_writeback.h): the
+// A plant's model, from MJCF text to what is simulated (see plant/mujoco/mjcf_writeback.h): the
 // constructor compiles the base MJCF; the subclass writes the scenario's parameters into m()
 // and calls FinishModel(), which writes them back into the text at full precision, compiles
 // that text and simulates the result, checked equal bit for bit to the edited model. So

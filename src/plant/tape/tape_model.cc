@@ -1,4 +1,4 @@
-#include "plant/tape_model.h"
+#include "plant/tape/tape_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "plant/model_files.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_plant.h"
 
 namespace fb {
 namespace {

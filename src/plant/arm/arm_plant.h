@@ -1,5 +1,5 @@
 // The 2-DOF planar arm of SPEC §4 (models/arm.xml) pressing its roller on a workpiece
-// (ArmWorkpiece: the spring plate of arm_workpiece.h, the steel tape of arm_tape.h).
+// (a Workpiece: the spring plate of plant/spring_plate/, the steel tape of plant/tape/).
 //
 // Position-controlled like an industrial robot: every tick the command (x_c, z_c) — the
 // roller's lowest point — goes through analytic inverse kinematics (elbow up); the joint
@@ -35,9 +35,9 @@
 #include <string>
 #include <vector>
 
-#include "plant/arm_kinematics.h"
-#include "plant/arm_workpiece.h"
-#include "plant/mujoco_plant.h"
+#include "plant/arm/arm_kinematics.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/mujoco/workpiece.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -113,7 +113,7 @@ class ArmPlant final : public MujocoPlant {
  public:
   // Loads models/<plant.model>, pastes the workpiece's fragment in and writes the scenario's
   // parameters. Throws InputError for an unreachable path or a model that is not the arm.
-  ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece);
+  ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece);
 
   void Reset() override;
   AdvanceResult Advance(Tick k, double x_c_m, double z_c_m, const PathState& path) override;
@@ -127,7 +127,7 @@ class ArmPlant final : public MujocoPlant {
   const ArmKinematics& kinematics() const { return kin_; }
   const ArmDynamics& true_dynamics() const { return true_dyn_; }
   const ArmServo& servo() const { return servo_; }
-  const ArmWorkpiece& workpiece() const { return *workpiece_; }
+  const Workpiece& workpiece() const { return *workpiece_; }
   JointAngles Joints() const;
   // qpos/qvel addresses of the shoulder and elbow (for tests).
   int qpos_adr(int joint) const { return qpos_[joint]; }
@@ -141,7 +141,7 @@ class ArmPlant final : public MujocoPlant {
  private:
   void CheckReach(const Scenario& s) const;
 
-  std::unique_ptr<ArmWorkpiece> workpiece_;
+  std::unique_ptr<Workpiece> workpiece_;
   ArmKinematics kin_;
   ArmDynamics true_dyn_, est_dyn_;
   ArmServo servo_;

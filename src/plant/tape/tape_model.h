@@ -35,28 +35,10 @@
 #include <string>
 #include <vector>
 
-#include "plant/tape_params.h"
+#include "plant/mujoco/workpiece.h"
+#include "plant/tape/tape_params.h"
 
 namespace fb {
-
-// Pieces of MJCF, each the *children* of the section it names (no enclosing tags), to be
-// pasted into the host model's sections of the same names.
-struct MjcfFragment {
-  std::string asset;      // <asset>: materials
-  std::string defaults;   // <default>: one <default class="tape"> block
-  std::string worldbody;  // <worldbody>: the clamp, the chain, the stage
-  std::string contact;    // <contact>: tool-tape <pair>s
-  std::string tendon;     // <tendon>: the support spring (elastic supports)
-  std::string equality;   // <equality>: the far clamp weld (clamped support)
-  std::string actuator;   // <actuator>: empty (the stage is a mocap body)
-  std::string sensor;     // <sensor>: tendon length / far-end position probes
-  // Geoms that count as the workpiece surface (for MujocoPlant::SetContactGeoms).
-  std::vector<std::string> surface_geoms;
-  // The tape's hinge joints, near end first (tape_hinge0 .. tape_hinge<N-1>).
-  std::vector<std::string> hinge_joints;
-  // Mocap body carrying the spring base, moved by the plant ("" when support = clamped).
-  std::string stage_mocap_body;
-};
 
 // The tape's MJCF. For every geom name in tool_geoms and every segment a contact <pair> is
 // emitted, so the host's roller geom name must be given here. Requires 1 <= segments <=

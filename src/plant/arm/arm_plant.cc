@@ -1,12 +1,12 @@
-#include "plant/arm_plant.h"
+#include "plant/arm/arm_plant.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
 #include "core/text.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 namespace fb {
 namespace {
@@ -17,7 +17,7 @@ const char* const kActuators[2] = {"shoulder_servo", "elbow_servo"};
 constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
-std::string BuildMjcf(const Scenario& s, const ArmWorkpiece& wp) {
+std::string BuildMjcf(const Scenario& s, const Workpiece& wp) {
   const std::string file = s.plant.As<ArmParams>().model;
   const std::string path = ModelsDir() + "/" + file;
   try {
@@ -119,7 +119,7 @@ std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 
-ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
+ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
     : MujocoPlant(BuildMjcf(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
                   s.timestep_s(), IntegratorFromName(s.physics.integrator)),
       workpiece_(std::move(workpiece)) {

@@ -1,4 +1,4 @@
-#include "plant/arm_kinematics.h"
+#include "plant/arm/arm_kinematics.h"
 
 #include <algorithm>
 #include <cmath>

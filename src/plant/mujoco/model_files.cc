@@ -1,4 +1,4 @@
-#include "plant/model_files.h"
+#include "plant/mujoco/model_files.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/text.h"
 
 namespace fb {
 namespace {
@@ -65,6 +66,13 @@ int IntegratorFromName(const std::string& name) {
   if (name == "RK4") return mjINT_RK4;
   if (name == "implicit") return mjINT_IMPLICIT;
   throw std::logic_error("unknown integrator " + name);
+}
+
+std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s) {
+  if (timeconst_s >= 2.0 * timestep_s) return "";
+  return key + ": " + NumberText(timeconst_s) +
+         " is below 2 * timestep_s = " + NumberText(2.0 * timestep_s) +
+         " (MuJoCo would silently clamp it)";
 }
 
 }  // namespace fb

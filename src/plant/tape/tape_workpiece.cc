@@ -1,4 +1,4 @@
-#include "plant/arm_tape.h"
+#include "plant/tape/tape_workpiece.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include "core/errors.h"
 #include "core/text.h"
-#include "plant/mujoco_guard.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/mujoco_guard.h"
+#include "plant/mujoco/mujoco_plant.h"
 
 namespace fb {
 namespace {

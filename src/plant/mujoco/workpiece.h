@@ -1,0 +1,70 @@
+// The workpiece a plant presses on, kept apart from the plant: an MJCF fragment pasted into the
+// plant's model, plus what the workpiece does while the run goes on. The spring plate
+// (plant/spring_plate/) is the paper's §IV environment; the steel tape of §V (plant/tape/)
+// plugs in the same way. Adding a workpiece type is one folder implementing Workpiece plus a
+// row in plant/registry.cc.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+namespace fb {
+
+// Pieces of MJCF, each the *children* of the section it names (no enclosing tags), to be
+// pasted into the host model's sections of the same names.
+struct MjcfFragment {
+  std::string asset;      // <asset>: materials
+  std::string defaults;   // <default>: e.g. the tape's <default class="tape"> block
+  std::string worldbody;  // <worldbody>: the workpiece's bodies and fixed geoms
+  std::string contact;    // <contact>: tool-workpiece <pair>s
+  std::string tendon;     // <tendon>: e.g. the tape's support spring (elastic supports)
+  std::string equality;   // <equality>: e.g. the tape's far clamp weld (clamped support)
+  std::string actuator;   // <actuator>
+  std::string sensor;     // <sensor>: e.g. the tape's tendon length / far-end position probes
+  // Geoms that count as the workpiece surface (for MujocoPlant::SetContactGeoms).
+  std::vector<std::string> surface_geoms;
+  // The tape: its hinge joints, near end first (tape_hinge0 .. tape_hinge<N-1>).
+  std::vector<std::string> hinge_joints;
+  // The tape: mocap body carrying the spring base, moved by the plant ("" when support =
+  // clamped).
+  std::string stage_mocap_body;
+};
+
+class Workpiece {
+ public:
+  virtual ~Workpiece() = default;
+
+  // The MJCF pieces, with the contact <pair>s between the tool geom "roller" and the surface.
+  virtual const MjcfFragment& Fragment() const = 0;
+  // Finds its elements in the compiled model and writes its run-time parameters (masses,
+  // stiffness) into m. The arm calls mj_setConst afterwards. Throws InputError.
+  virtual void Bind(mjModel* m, const std::string& model_name) = 0;
+  // Before every physics step, at time t [s].
+  virtual void BeforeStep(mjModel* m, mjData* d, double t_s) const = 0;
+  // The workpiece's initial state, written into d after mj_resetData (default: the model's
+  // qpos0, which is what mj_resetData leaves).
+  virtual void ResetState(const mjModel* /*m*/, mjData* /*d*/) const {}
+
+  // Heights the roller works at above world x, for the load-time reach check [m]: the surface
+  // at rest (*hi) and the lowest it is expected to yield to under the force f (*lo).
+  virtual void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const = 0;
+  // The JSON pointer to name when the surface's shape takes the path out of the arm's reach.
+  virtual std::string ShapePointer() const = 0;
+
+  // Extra per-tick columns (names carry units) and their values at the current state; x is
+  // the roller's x [m].
+  virtual const std::vector<std::string>& ExtraNames() const = 0;
+  virtual void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const = 0;
+
+  // One sentence for model.xml's comment: what BeforeStep and ResetState change at run time.
+  virtual std::string RuntimeNote() const = 0;
+};
+
+// host with the fragment's pieces pasted in: worldbody pieces before </worldbody>, defaults
+// before the last </default>, every other piece into its section (created before </mujoco>
+// when the host has none).
+std::string MergeFragment(std::string host, const MjcfFragment& f);
+
+}  // namespace fb
