@@ -89,6 +89,9 @@ fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)
 fb_module(scenario DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(plant RECURSE DEPS fb_core fb_scenario mujoco::mujoco Eigen3::Eigen)
+# Validation tooling, not part of the library: the tape's beam-theory probes (tests and
+# scripts/tape_convergence.sh link it; it is not installed).
+fb_module(validation DEPS fb_core fb_plant)
 # record renders through the MuJoCo error guard of plant/mujoco/mujoco_guard.h.
 fb_module(record DEPS fb_core fb_metrics fb_plant nlohmann_json::nlohmann_json Threads::Threads)
 fb_module(gate DEPS fb_core nlohmann_json::nlohmann_json)
@@ -126,7 +129,7 @@ install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb
                 fb_gate fb_sweep fb_library
         EXPORT forcebenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
-        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "validation" EXCLUDE)
 install(FILES ${CMAKE_BINARY_DIR}/generated/core/build_info.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench/core)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/models)

@@ -11,7 +11,8 @@ foreach(src ${test_srcs})
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
                          ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc
                          ${CMAKE_CURRENT_SOURCE_DIR}/support/mujoco_test.cc)
-  target_link_libraries(${name} PRIVATE fb_runner fb_gate fb_sweep GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE fb_runner fb_gate fb_sweep fb_validation GTest::gtest
+                                        GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${FB_WARNINGS})
   target_compile_definitions(${name} PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

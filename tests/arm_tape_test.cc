@@ -13,7 +13,7 @@
 #include "plant/arm/arm_plant.h"
 #include "plant/mujoco/mujoco_guard.h"
 #include "plant/registry.h"
-#include "plant/tape/tape_probe.h"
+#include "plant/tape/beam_theory.h"
 #include "plant/tape/tape_workpiece.h"
 #include "support/mujoco_test.h"
 #include "support/suite.h"

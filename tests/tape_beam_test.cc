@@ -19,8 +19,8 @@
 #include "plant/mujoco/mujoco_guard.h"
 #include "plant/mujoco/mujoco_plant.h"
 #include "plant/tape/tape_model.h"
-#include "plant/tape/tape_probe.h"
 #include "support/mujoco_test.h"
+#include "validation/tape_probe.h"
 
 namespace fb {
 namespace {

@@ -31,7 +31,7 @@ TapeWorkpiece::TapeWorkpiece(const Scenario& s)
 
   // The static shape under gravity, settled at the scenario's timestep (Euler: the settle's
   // heavy damping needs MuJoCo's implicit treatment of joint damping).
-  ProbeOptions o;
+  TapeSettleOptions o;
   o.timestep_s = s.timestep_s();
   rest_ = ComputeTapeRestPose(params_, o);
   if (!rest_.settled || !rest_.warnings.empty())

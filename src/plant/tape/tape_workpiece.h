@@ -25,9 +25,10 @@
 #include <vector>
 
 #include "plant/mujoco/workpiece.h"
+#include "plant/tape/beam_theory.h"
 #include "plant/tape/tape_model.h"
 #include "plant/tape/tape_params.h"
-#include "plant/tape/tape_probe.h"
+#include "plant/tape/tape_rest_pose.h"
 #include "scenario/scenario.h"
 
 namespace fb {

@@ -1,80 +1,17 @@
-#include "plant/tape/tape_probe.h"
+#include "validation/tape_probe.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 
 #include "plant/mujoco/mujoco_guard.h"
-#include "plant/mujoco/mujoco_plant.h"
 #include "plant/tape/tape_model.h"
 
 namespace fb {
-
-namespace beam {
-
-double Cantilever(double EI, double /*L*/, double a) { return 3.0 * EI / (a * a * a); }
-
-double ClampedClamped(double EI, double L, double a) {
-  const double b = L - a;
-  return 3.0 * EI * L * L * L / (a * a * a * b * b * b);
-}
-
-double SimplySupported(double EI, double L, double a) {
-  const double b = L - a;
-  return 3.0 * EI * L / (a * a * b * b);
-}
-
-double ClampedSpring(double EI, double L, double a, double k_s) {
-  const double c = a * a * (3.0 * L - a) / (6.0 * EI);
-  const double tip = L * L * L / (3.0 * EI);
-  const double compliance = a * a * a / (3.0 * EI) - c * c * k_s / (1.0 + k_s * tip);
-  return 1.0 / compliance;
-}
-
-double CantileverFrequencyHz(double EI, double rho_A, double L) {
-  constexpr double kBeta1L = 1.87510407;
-  return kBeta1L * kBeta1L * std::sqrt(EI / (rho_A * L * L * L * L)) / (2.0 * M_PI);
-}
-
-}  // namespace beam
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Sim {
-  std::unique_ptr<mjModel, MjModelDeleter> m;
-  std::unique_ptr<mjData, MjDataDeleter> d;
-  std::unique_ptr<TapeBinding> tape;
-  std::vector<std::string> warnings;
-
-  bool Step() {
-    std::string err;
-    if (!GuardedStep(m.get(), d.get(), &err)) {
-      warnings.push_back("MuJoCo error: " + err);
-      return false;
-    }
-    return Healthy();
-  }
-  bool Healthy() {
-    for (std::string& w : TakeMujocoWarnings()) warnings.push_back(std::move(w));
-    // Every MuJoCo warning counter, not only the divergence ones.
-    for (int w = 0; w < mjNWARNING; ++w)
-      if (d->warning[w].number > 0)
-        warnings.push_back("MuJoCo warning counter " + std::to_string(w) + " is " +
-                           std::to_string(d->warning[w].number));
-    return warnings.empty();
-  }
-  // Sets every tape hinge's damping to beta × its stiffness.
-  void SetDampingCoefficient(double beta) {
-    for (int j : tape->hinge_joints())
-      m->dof_damping[m->jnt_dofadr[j]] = beta * m->jnt_stiffness[j];
-    const int cap = mj_name2id(m.get(), mjOBJ_JOINT, "tape_endcap_hinge");
-    if (cap >= 0) m->dof_damping[m->jnt_dofadr[cap]] = beta * m->jnt_stiffness[cap];
-  }
-};
 
 // A roller (capsule along y on a vertical slide) whose lowest point touches the tape's top
 // surface above rest coordinate x.
@@ -91,11 +28,9 @@ void Kinematics(const mjModel* m, mjData* d) {
 constexpr double kRollerMass_kg = 0.1;
 constexpr double kRollerDamping_N_s_per_m = 10.0;  // about critical on the tape's 512 N/m
 
-Sim MakeSimAsIs(const TapeParams& p, bool gravity, const ProbeOptions& o, const Roller& roller) {
-  StandaloneOptions so;
-  so.timestep_s = o.timestep_s;
-  so.integrator = o.integrator;
-  so.gravity = gravity;
+TapeSim MakeSimAsIs(const TapeParams& p, bool gravity, const ProbeOptions& o,
+                    const Roller& roller) {
+  std::string extra;
   std::vector<std::string> tools;
   if (roller.present) {
     char body[512];
@@ -108,19 +43,13 @@ Sim MakeSimAsIs(const TapeParams& p, bool gravity, const ProbeOptions& o, const 
         "    </body>\n",
         roller.x_m, p.top_z_m + roller.radius_m, kRollerDamping_N_s_per_m, roller.radius_m,
         kRollerMass_kg);
-    so.extra_worldbody = body;
+    extra = body;
     tools.push_back("probe_roller");
   }
-  Sim s;
-  s.m.reset(
-      LoadModelFromString(StandaloneTapeMjcf(BuildTapeFragment(p, tools), so), "tape-probe.xml"));
-  s.d.reset(MakeData(s.m.get(), "tape-probe.xml"));
-  s.tape = std::make_unique<TapeBinding>(s.m.get(), p, "tape-probe.xml");
-  TakeMujocoWarnings();
-  return s;
+  return MakeTapeSim(p, gravity, o, extra, tools);
 }
 
-Sim MakeSim(TapeParams p, ProbeSupport support, bool gravity, const ProbeOptions& o) {
+TapeSim MakeSim(TapeParams p, ProbeSupport support, bool gravity, const ProbeOptions& o) {
   switch (support) {
     case ProbeSupport::kCantilever:
       p.support = TapeSupport::kElastic;
@@ -135,7 +64,7 @@ Sim MakeSim(TapeParams p, ProbeSupport support, bool gravity, const ProbeOptions
       if (p.support == TapeSupport::kClamped) p.support = TapeSupport::kElastic;
       break;
   }
-  Sim s = MakeSimAsIs(p, gravity, o, Roller{});
+  TapeSim s = MakeSimAsIs(p, gravity, o, Roller{});
   if (support == ProbeSupport::kSimplySupported) {
     // Pins at both ends: the clamp hinges lose their stiffness (the far one keeps its slide).
     s.m->jnt_stiffness[s.tape->hinge_joints().front()] = 0.0;
@@ -144,70 +73,36 @@ Sim MakeSim(TapeParams p, ProbeSupport support, bool gravity, const ProbeOptions
   return s;
 }
 
-// Settles under force_N at rest coordinate a (from the clamp); returns the deflection.
-double Settle(Sim& s, double a_m, double force_N, const ProbeOptions& o, StaticProbeResult* r) {
-  const TapeParams& p = s.tape->params();
-  const double x = p.clamp_x_m + a_m;
-  double offset = 0.0;
-  const int body = s.tape->SegmentBody(x, &offset);
-  std::string err;
-  if (!GuardedForward(s.m.get(), s.d.get(), &err)) s.warnings.push_back("MuJoCo error: " + err);
-  mjtNum rest[3];
-  s.tape->MaterialPoint(s.d.get(), x, rest);
-  const int chunk = static_cast<int>(std::lround(0.1 / o.timestep_s));
-  const mjtNum f[3] = {0.0, 0.0, -force_N}, t[3] = {0.0, 0.0, 0.0};
-  const int max_chunks = static_cast<int>(std::ceil(o.max_settle_s / 0.1));
-  double last = 0.0, deflection = 0.0;
-  for (int c = 0; c < max_chunks && s.warnings.empty(); ++c) {
-    for (int i = 0; i < chunk; ++i) {
-      mju_zero(s.d->qfrc_applied, s.m->nv);
-      mjtNum point[3];
-      s.tape->MaterialPoint(s.d.get(), x, point);
-      mj_applyFT(s.m.get(), s.d.get(), f, t, point, body, s.d->qfrc_applied);
-      if (!s.Step()) break;
-    }
-    Kinematics(s.m.get(), s.d.get());
-    mjtNum now[3];
-    s.tape->MaterialPoint(s.d.get(), x, now);
-    deflection = rest[2] - now[2];
-    if (r) r->settle_s = (c + 1) * 0.1;
-    if (c > 0 && std::fabs(deflection - last) <= o.settle_tolerance * std::fabs(deflection)) {
-      if (r) r->settled = true;
-      break;
-    }
-    last = deflection;
-  }
-  return deflection;
-}
-
 }  // namespace
 
 StaticProbeResult ProbeStaticStiffness(const TapeParams& p, ProbeSupport support, double a_m,
                                        double force_N, const ProbeOptions& o) {
   StaticProbeResult r;
-  Sim s = MakeSim(p, support, /*gravity=*/false, o);
+  TapeSim s = MakeSim(p, support, /*gravity=*/false, o);
   TapeParams settle = p;
   settle.damping_ratio = o.settle_damping_ratio;
   s.SetDampingCoefficient(settle.StiffnessDampingCoefficient_s());
   const auto t0 = Clock::now();
-  r.deflection_m = Settle(s, a_m, force_N, o, &r);
+  const SettleResult sr = SettleTape(s, a_m, force_N, o);
+  r.deflection_m = sr.deflection_m;
+  r.settle_s = sr.settle_s;
+  r.settled = sr.settled;
   r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.stiffness_N_per_m = force_N / r.deflection_m;
   r.warnings = s.warnings;
   return r;
 }
-
 FrequencyProbeResult ProbeCantileverFrequency(const TapeParams& p, double record_s,
                                               const ProbeOptions& o) {
   FrequencyProbeResult r;
-  Sim s = MakeSim(p, ProbeSupport::kCantilever, /*gravity=*/false, o);
+  TapeSim s = MakeSim(p, ProbeSupport::kCantilever, /*gravity=*/false, o);
   TapeParams settle = p;
   settle.damping_ratio = o.settle_damping_ratio;
   s.SetDampingCoefficient(settle.StiffnessDampingCoefficient_s());
   // Static shape under a tip load of about 1 % of L deflection, then release.
   const double EI = p.BendingStiffness_N_m2();
   const double force = 0.01 * p.length_m * 3.0 * EI / std::pow(p.length_m, 3);
-  Settle(s, p.length_m, force, o, nullptr);
+  SettleTape(s, p.length_m, force, o);
   s.SetDampingCoefficient(p.StiffnessDampingCoefficient_s());
   mju_zero(s.d->qfrc_applied, s.m->nv);
   mju_zero(s.d->qvel, s.m->nv);
@@ -239,7 +134,7 @@ RollerProbeResult ProbeRollerContact(const TapeParams& p, double a_m, double for
   const double x = p.clamp_x_m + a_m;
   // The tape keeps its own damping here: MuJoCo's constraint solver does not see the Euler
   // integrator's implicit joint damping, and heavy hinge damping under a stiff contact chatters.
-  Sim s = MakeSimAsIs(p, /*gravity=*/false, o, Roller{true, x, radius_m});
+  TapeSim s = MakeSimAsIs(p, /*gravity=*/false, o, Roller{true, x, radius_m});
   const int probe = mj_name2id(s.m.get(), mjOBJ_JOINT, "probe_z");
   const int qadr = s.m->jnt_qposadr[probe], vadr = s.m->jnt_dofadr[probe];
   const int roller = mj_name2id(s.m.get(), mjOBJ_GEOM, "probe_roller");
@@ -287,7 +182,7 @@ RollerProbeResult ProbeRollerContact(const TapeParams& p, double a_m, double for
 double ProbeCostPerSimSecond(const TapeParams& p, double sim_s, const ProbeOptions& o) {
   // The roller pressing 3 N at midspan, the tape as configured, gravity on.
   const double x = p.clamp_x_m + 0.5 * p.length_m;
-  Sim s = MakeSimAsIs(p, /*gravity=*/true, o, Roller{true, x, 0.02});
+  TapeSim s = MakeSimAsIs(p, /*gravity=*/true, o, Roller{true, x, 0.02});
   const int probe = s.m->jnt_dofadr[mj_name2id(s.m.get(), mjOBJ_JOINT, "probe_z")];
   const int steps = static_cast<int>(std::lround(sim_s / o.timestep_s));
   const auto t0 = Clock::now();
@@ -297,33 +192,6 @@ double ProbeCostPerSimSecond(const TapeParams& p, double sim_s, const ProbeOptio
     if (!s.Step()) return -1.0;
   }
   return std::chrono::duration<double>(Clock::now() - t0).count() / sim_s;
-}
-
-TapeRestPose ComputeTapeRestPose(const TapeParams& p, const ProbeOptions& o) {
-  TapeRestPose pose;
-  Sim s = MakeSimAsIs(p, /*gravity=*/true, o, Roller{});
-  TapeParams settle = p;
-  settle.damping_ratio = o.settle_damping_ratio;
-  s.SetDampingCoefficient(settle.StiffnessDampingCoefficient_s());
-  const double a = p.support == TapeSupport::kClamped ? 0.5 * p.length_m : p.length_m;
-  StaticProbeResult r;
-  pose.sag_m = Settle(s, a, 0.0, o, &r);
-  pose.settled = r.settled;
-  for (int j = 0; j < s.m->njnt; ++j) {
-    pose.joints.push_back(mj_id2name(s.m.get(), mjOBJ_JOINT, j));
-    pose.qpos.push_back(s.d->qpos[s.m->jnt_qposadr[j]]);
-  }
-  pose.warnings = s.warnings;
-  return pose;
-}
-
-void ApplyTapeRestPose(const mjModel* m, mjData* d, const TapeRestPose& pose,
-                       const std::string& model_name) {
-  for (size_t i = 0; i < pose.joints.size(); ++i) {
-    const int j = RequireId(m, mjOBJ_JOINT, pose.joints[i].c_str(), model_name);
-    d->qpos[m->jnt_qposadr[j]] = pose.qpos[i];
-    d->qvel[m->jnt_dofadr[j]] = 0.0;
-  }
 }
 
 }  // namespace fb
