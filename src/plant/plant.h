@@ -13,7 +13,12 @@ namespace fb {
 
 // What the plant reports at t_k (after Reset() or Advance()), world frame.
 struct PlantReading {
-  double f_true_N = 0.0;    // normal contact force tool -> workpiece (sum over contacts), >= 0
+  // The contact force tool -> workpiece along the force-controlled direction −z (pressing down
+  // is positive), summed over the tool-workpiece contacts: what the workpiece's vertical support
+  // carries and what a z-sensor measures. Where the contact normal is vertical (the slider; the
+  // arm on the plane) it is the normal force; on a slope the normal force is larger by
+  // 1/cos(slope angle). One implementation: MujocoPlant::ForwardAndRead.
+  double f_true_N = 0.0;
   double f_sensor_N = 0.0;  // force sensor along -z, gravity-tared (pressing down is positive)
   double x_m = 0.0;         // tool contact point along the path (slider: the path coordinate)
   double z_m = 0.0;         // tool contact point height (lowest point of the roller)

@@ -182,8 +182,6 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
   std::vector<int> surface_geoms;
   for (const std::string& gname : workpiece_->Fragment().surface_geoms)
     surface_geoms.push_back(RequireId(mm, mjOBJ_GEOM, gname.c_str(), name));
-  is_workpiece_geom_.assign(mm->ngeom, 0);
-  for (int id : surface_geoms) is_workpiece_geom_[id] = 1;
   SetContactGeoms({roller_geom_}, surface_geoms);
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name), sensor);
@@ -307,27 +305,13 @@ void ArmPlant::AfterForward(double /*x_path_m*/) {
   const mjtNum* rp = dd->geom_xpos + 3 * roller_geom_;
   reading_.x_m = rp[0];
   reading_.z_m = rp[2] - kin_.geometry().roller_radius_m;
-  // The contact force on the workpiece in world coordinates: the contact frame's rows are the
-  // normal (from geom1 to geom2) and two tangents; the force pushes geom2 along the normal.
-  double f_z = 0.0, f_n = 0.0;
-  for (int i = 0; i < dd->ncon; ++i) {
-    const mjContact& c = dd->contact[i];
-    const bool wp1 = is_workpiece_geom_[c.geom1] != 0, wp2 = is_workpiece_geom_[c.geom2] != 0;
-    if (!((c.geom1 == roller_geom_ && wp2) || (c.geom2 == roller_geom_ && wp1))) continue;
-    mjtNum w[6];
-    mj_contactForce(mm, dd, i, w);
-    const double on_wp_z = c.frame[2] * w[0] + c.frame[5] * w[1] + c.frame[8] * w[2];
-    f_z -= wp2 ? on_wp_z : -on_wp_z;
-    f_n += w[0];
-  }
-  reading_.f_true_N = f_z;
   const JointAngles q = Joints();
   extras_[0] = tau_[0];
   extras_[1] = tau_[1];
   extras_[2] = q.q1;
   extras_[3] = q.q2;
   extras_[4] = kin_.Tilt(q);
-  extras_[5] = f_n;
+  extras_[5] = f_normal_N();
   workpiece_->Extras(mm, dd, reading_.x_m, extras_.data() + 6);
 }
 

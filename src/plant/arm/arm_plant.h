@@ -148,7 +148,6 @@ class ArmPlant final : public MujocoPlant {
   double start_x_m_ = 0.0, initial_z_m_ = 0.0;
   int qpos_[2], dof_[2], act_[2];
   int roller_geom_ = -1;
-  std::vector<char> is_workpiece_geom_;  // by geom id
   // Fine interpolation: joint targets move from q_from_ at t_k to q_to_ over the tick.
   JointAngles q_from_, q_to_, q_next_;
   double tick_t0_ = 0.0;

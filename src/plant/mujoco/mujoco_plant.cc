@@ -16,10 +16,6 @@
 namespace fb {
 namespace {
 
-bool Contains(const std::vector<int>& v, int x) {
-  return std::find(v.begin(), v.end(), x) != v.end();
-}
-
 // text as an XML comment indented by two, wrapped at 100 columns.
 std::string Comment(const std::string& text) {
   std::string out = "  <!--", word;
@@ -93,9 +89,12 @@ MujocoPlant::MujocoPlant(std::string mjcf, std::string model_name, double period
 
 MujocoPlant::~MujocoPlant() = default;
 
-void MujocoPlant::SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms) {
-  tool_geoms_ = std::move(tool_geoms);
-  workpiece_geoms_ = std::move(workpiece_geoms);
+void MujocoPlant::SetContactGeoms(const std::vector<int>& tool_geoms,
+                                  const std::vector<int>& workpiece_geoms) {
+  is_tool_geom_.assign(m_->ngeom, 0);
+  is_workpiece_geom_.assign(m_->ngeom, 0);
+  for (int g : tool_geoms) is_tool_geom_[g] = 1;
+  for (int g : workpiece_geoms) is_workpiece_geom_[g] = 1;
 }
 
 void MujocoPlant::SetForceSensor(int sensor_id, int site_id, int sensed_body_id) {
@@ -135,17 +134,23 @@ void MujocoPlant::ReplaceModel(mjModel* m) {
 
 bool MujocoPlant::ForwardAndRead(double x_path_m, std::string* reason) {
   if (!GuardedForward(m_.get(), d_.get(), reason)) return false;
-  double f = 0.0;
+  // The contact force on the workpiece in world coordinates: the contact frame's rows are the
+  // normal (from geom1 to geom2) and two tangents; the force pushes geom2 along the normal.
+  // f_true_N sums its component along −z (the controlled direction), f_normal_N_ the normal
+  // components.
+  double f_z = 0.0, f_n = 0.0;
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
-    const bool ours = (Contains(tool_geoms_, c.geom1) && Contains(workpiece_geoms_, c.geom2)) ||
-                      (Contains(tool_geoms_, c.geom2) && Contains(workpiece_geoms_, c.geom1));
-    if (!ours) continue;
-    mjtNum wrench[6];
-    mj_contactForce(m_.get(), d_.get(), i, wrench);
-    f += wrench[0];  // normal component, contact frame
+    const bool wp1 = is_workpiece_geom_[c.geom1] != 0, wp2 = is_workpiece_geom_[c.geom2] != 0;
+    if (!((is_tool_geom_[c.geom1] && wp2) || (is_tool_geom_[c.geom2] && wp1))) continue;
+    mjtNum w[6];
+    mj_contactForce(m_.get(), d_.get(), i, w);
+    const double on_geom2_z = c.frame[2] * w[0] + c.frame[5] * w[1] + c.frame[8] * w[2];
+    f_z -= wp2 ? on_geom2_z : -on_geom2_z;
+    f_n += w[0];
   }
-  reading_.f_true_N = f;
+  reading_.f_true_N = f_z;
+  f_normal_N_ = f_n;
   if (sensor_adr_ >= 0) {
     // The force sensor gives the force on the sensed subtree from its parent, in the site
     // frame. Rotated to world, its z component is the subtree's weight minus the contact force

@@ -1,5 +1,6 @@
 // Shared machinery of MuJoCo plants: model ownership, the substep loop with divergence guards,
-// contact-force and force-sensor reading. Subclasses add the servo and the workpiece.
+// the one contact-force sum (f_true_N, see plant.h) and force-sensor reading. Subclasses add the
+// servo and the workpiece.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -60,12 +61,17 @@ class MujocoPlant : public Plant {
   // Fills reading_.x_m/z_m and the extras after a forward pass.
   virtual void AfterForward(double x_path_m) = 0;
 
-  // Forward pass at the current state, then contact force and sensor into reading_.
-  // Returns false (and sets *reason) on a MuJoCo error.
+  // Forward pass at the current state, then contact force and sensor into reading_: f_true_N
+  // is the sum over tool-workpiece contacts of the force on the workpiece along −z, and
+  // f_normal_N() the sum of the normal forces' magnitudes. Returns false (and sets *reason) on
+  // a MuJoCo error.
   bool ForwardAndRead(double x_path_m, std::string* reason);
+  // The sum of the tool-workpiece contacts' normal forces at the last ForwardAndRead [N]; equal
+  // to f_true_N where the contact normal is vertical.
+  double f_normal_N() const { return f_normal_N_; }
 
   // Geoms whose contacts count as tool-workpiece contact.
-  void SetContactGeoms(std::vector<int> tool_geoms, std::vector<int> workpiece_geoms);
+  void SetContactGeoms(const std::vector<int>& tool_geoms, const std::vector<int>& workpiece_geoms);
   // The force sensor and the body whose subtree hangs below it (for the gravity tare).
   void SetForceSensor(int sensor_id, int site_id, int sensed_body_id);
   // Ends the constructor's edits of m(): writes them into the MJCF, compiles it and from then
@@ -91,7 +97,8 @@ class MujocoPlant : public Plant {
   std::string model_xml_;  // the base MJCF until FinishModel, then the MJCF simulated
   double period_s_;
   int n_sub_;
-  std::vector<int> tool_geoms_, workpiece_geoms_;
+  std::vector<char> is_tool_geom_, is_workpiece_geom_;  // by geom id
+  double f_normal_N_ = 0.0;
   int sensor_adr_ = -1, site_id_ = -1, sensed_body_ = -1;
 };
 
