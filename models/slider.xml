@@ -1,5 +1,7 @@
 <!-- forcebench reference plant (paper §IV): a 1 kg tool on a vertical slide, a 3-axis force
-     sensor, and a roller pressing on a rigid plate carried by a vertical spring k_e(t).
+     sensor, and a roller pressing on a workpiece. The workpiece is not in this file: SliderPlant
+     pastes its fragment (the spring plate of src/plant/spring_plate/, a rigid plate carried by
+     a vertical spring k_e(t)) in at the marker below and its contact pairs into <contact>.
      Units: SI. World frame: x along the workpiece, z up. At tool_z = 0 the roller's lowest point
      touches the plate's top face at its rest height (z = 0). Masses, friction, spring stiffness,
      contact parameters, timestep and integrator are written from the scenario at load time. -->
@@ -25,7 +27,6 @@
              width="256" height="256"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0"/>
     <material name="steel" rgba="0.65 0.67 0.7 1"/>
-    <material name="plate" rgba="0.85 0.55 0.25 1"/>
     <material name="tool" rgba="0.2 0.45 0.8 1"/>
     <material name="sensor" rgba="0.9 0.8 0.2 1"/>
     <!-- Half transparent: MuJoCo draws the contact force arrows inside the roller. -->
@@ -44,12 +45,8 @@
     <camera name="side" pos="-0.1 -0.36 0.15" xyaxes="0.964 -0.268 0 0.079 0.283 0.956"/>
     <camera name="contact" pos="-0.09 -0.17 0.06" xyaxes="0.884 -0.468 0 0.113 0.214 0.970"/>
 
-    <!-- Spring mount of the plate: k_e(t) is the joint stiffness, the profile its rest height. -->
-    <geom name="mount" type="cylinder" fromto="0 0 -0.12 0 0 -0.03" size="0.008" material="steel"/>
-    <body name="plate" pos="0 0 -0.01">
-      <joint name="plate_z" type="slide" axis="0 0 1" stiffness="4000" damping="20"/>
-      <geom name="plate" type="box" size="0.12 0.04 0.01" mass="0.5" material="plate"/>
-    </body>
+    <!-- Here, before the tool in the body order: -->
+    <!-- the workpiece -->
 
     <!-- The tool: slide joint driven by a PD force servo through the motor below. -->
     <geom name="rail" type="box" pos="0 0.03 0.2" size="0.006 0.004 0.12" material="steel"/>
@@ -67,11 +64,6 @@
       </body>
     </body>
   </worldbody>
-
-  <contact>
-    <pair name="roller_plate" geom1="roller" geom2="plate" condim="3" friction="0.3 0.3 0.005 0.0001 0.0001"
-          solref="0.002 1" solimp="0.99 0.99 0.001"/>
-  </contact>
 
   <actuator>
     <motor name="tool_servo" joint="tool_z" gear="1" ctrllimited="false"/>

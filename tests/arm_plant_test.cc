@@ -36,7 +36,8 @@ Scenario ArmScenario(const std::string& surface, std::vector<std::string> sets =
 }
 
 std::unique_ptr<ArmPlant> MakeArm(const Scenario& s) {
-  return std::make_unique<ArmPlant>(s, std::make_unique<SpringPlate>(s));
+  return std::make_unique<ArmPlant>(
+      s, std::make_unique<SpringPlate>(s, PlateProfile::kShape, ArmPlant::kFloorZ_m));
 }
 
 // Holds the command (x, z) for n ticks from tick *k on.

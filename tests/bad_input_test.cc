@@ -306,17 +306,22 @@ std::vector<Case> Cases() {
   };
   model_case("model_empty_slider", "slider.xml", "", v,
              "/models/slider.xml: the model file is empty");
+  // The workpiece is pasted in before MuJoCo sees the text: a model cut short has no
+  // </worldbody> to take it.
+  const std::string slider_xml = test::ReadFile(test::SourceDir() + "/models/slider.xml");
   model_case("model_truncated_slider", "slider.xml", Truncated("slider.xml", 300), v,
-             "/models/slider.xml: MuJoCo rejected the model: XML parse error");
-  model_case(
-      "model_half_slider", "slider.xml",
-      Truncated("slider.xml", test::ReadFile(test::SourceDir() + "/models/slider.xml").size() / 2),
-      v, "/models/slider.xml: MuJoCo rejected the model");
+             "/models/slider.xml: cannot merge the workpiece: the model has no </worldbody>");
+  model_case("model_half_slider", "slider.xml", Truncated("slider.xml", slider_xml.size() / 2), v,
+             "/models/slider.xml: cannot merge the workpiece: the model has no </worldbody>");
   model_case("model_binary_slider", "slider.xml", std::string("\xff\xfe\x00<mujoco", 10), v,
-             "/models/slider.xml: MuJoCo rejected the model");
+             "/models/slider.xml: cannot merge the workpiece: the model has no </worldbody>");
+  model_case("model_unclosed_slider", "slider.xml",
+             slider_xml.substr(0, slider_xml.find("</actuator>")) +
+                 slider_xml.substr(slider_xml.find("</actuator>") + 11),
+             v, "/models/slider.xml: MuJoCo rejected the model: XML parse error");
   model_case("model_empty_arm", "arm.xml", "", arm, "/models/arm.xml: the model file is empty");
   model_case("model_truncated_arm", "arm.xml", Truncated("arm.xml", 700), arm,
-             "/models/arm.xml: cannot merge the workpiece: the arm model has no </worldbody>");
+             "/models/arm.xml: cannot merge the workpiece: the model has no </worldbody>");
   Case model_folder{"model_is_a_folder", v, {}, "/models/slider.xml: is a folder"};
   model_folder.env = models;
   model_folder.names_file = false;

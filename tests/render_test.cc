@@ -168,7 +168,7 @@ TEST_F(RenderTest, FramesShowTheToolAndTheWorkpiece) {
     return MeanColour(rgb, 640, static_cast<int>(col), static_cast<int>(row), 2);
   };
   // The plate off its centre, where the roller and the mount do not cover it.
-  const std::vector<double> plate = look("plate", 0.6), flange = look("flange", 0.0),
+  const std::vector<double> plate = look("plate_seg0", 0.6), flange = look("flange", 0.0),
                             roller = look("roller", 0.0);
   EXPECT_GT(plate[0], plate[2] + 60) << "plate not orange";
   EXPECT_GT(flange[2], flange[0] + 60) << "flange not blue";

@@ -4,6 +4,7 @@
 
 #include "plant/arm/arm_plant.h"
 #include "plant/slider/slider_plant.h"
+#include "plant/spring_plate/spring_plate.h"
 #include "plant/tape/tape_workpiece.h"
 
 namespace fb {
@@ -33,11 +34,14 @@ const std::vector<PlantPair>& PlantPairs() {
   static const std::vector<PlantPair> kPairs = {
       {"slider", "spring_plate",
        [](const Scenario& s) -> std::unique_ptr<Plant> {
-         return std::make_unique<SliderPlant>(s);
+         return std::make_unique<SliderPlant>(
+             s,
+             std::make_unique<SpringPlate>(s, PlateProfile::kRestHeight, SliderPlant::kFloorZ_m));
        }},
       {"arm", "spring_plate",
        [](const Scenario& s) -> std::unique_ptr<Plant> {
-         return std::make_unique<ArmPlant>(s, std::make_unique<SpringPlate>(s));
+         return std::make_unique<ArmPlant>(
+             s, std::make_unique<SpringPlate>(s, PlateProfile::kShape, ArmPlant::kFloorZ_m));
        }},
       {"arm", "tape",
        [](const Scenario& s) -> std::unique_ptr<Plant> {

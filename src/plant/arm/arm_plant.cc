@@ -17,17 +17,6 @@ const char* const kActuators[2] = {"shoulder_servo", "elbow_servo"};
 constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
 
-std::string BuildMjcf(const Scenario& s, const Workpiece& wp) {
-  const std::string file = s.plant.As<ArmParams>().model;
-  const std::string path = ModelsDir() + "/" + file;
-  try {
-    return MergeFragment(ReadModelFile(file), wp.Fragment());
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(path, 0) == 0) throw;
-    throw InputError(path + ": " + e.what());  // the workpiece does not fit this model
-  }
-}
-
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
   const double scale = mass_kg / m->body_mass[body];
   m->body_mass[body] *= scale;
@@ -120,8 +109,9 @@ std::string Num(double v) { return NumberText(v, 4); }
 }  // namespace
 
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
-    : MujocoPlant(BuildMjcf(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
-                  s.timestep_s(), IntegratorFromName(s.physics.integrator)),
+    : MujocoPlant(ModelWithWorkpiece(s.plant.As<ArmParams>().model, *workpiece),
+                  s.plant.As<ArmParams>().model, s.period_s(), s.timestep_s(),
+                  IntegratorFromName(s.physics.integrator)),
       workpiece_(std::move(workpiece)) {
   const ArmParams& p = s.plant.As<ArmParams>();
   const std::string& name = model_name();
@@ -179,10 +169,7 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
     mm->dof_frictionloss[dof_[i]] = p.coulomb_friction_N * r;
   }
 
-  std::vector<int> surface_geoms;
-  for (const std::string& gname : workpiece_->Fragment().surface_geoms)
-    surface_geoms.push_back(RequireId(mm, mjOBJ_GEOM, gname.c_str(), name));
-  SetContactGeoms({roller_geom_}, surface_geoms);
+  SetContactGeoms({roller_geom_}, SurfaceGeomIds(mm, workpiece_->Fragment(), name));
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name), sensor);
   FinishModel(
@@ -279,10 +266,10 @@ void ArmPlant::BeginTick(Tick k, double /*x_c_m*/, double /*z_c_m*/) {
   tick_t0_ = TickTime(k, period_s());
 }
 
-void ArmPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double /*x_path_m*/) {
+void ArmPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double x_path_m) {
   mjModel* mm = m();
   mjData* dd = d();
-  workpiece_->BeforeStep(mm, dd, t_s);
+  workpiece_->BeforeStep(mm, dd, t_s, x_path_m);
   // The joint servos, at the physics rate, on the finely interpolated targets.
   const double s = std::clamp((t_s - tick_t0_) / period_s(), 0.0, 1.0);
   const double from[2] = {q_from_.q1, q_from_.q2}, to[2] = {q_to_.q1, q_to_.q2};

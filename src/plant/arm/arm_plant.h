@@ -111,6 +111,9 @@ struct ArmServo {
 
 class ArmPlant final : public MujocoPlant {
  public:
+  // The height of the floor in models/arm.xml, where a workpiece's mount stands [m].
+  static constexpr double kFloorZ_m = -0.4;
+
   // Loads models/<plant.model>, pastes the workpiece's fragment in and writes the scenario's
   // parameters. Throws InputError for an unreachable path or a model that is not the arm.
   ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece);

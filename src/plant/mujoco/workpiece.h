@@ -41,20 +41,22 @@ class Workpiece {
   // Finds its elements in the compiled model and writes its run-time parameters (masses,
   // stiffness) into m. The arm calls mj_setConst afterwards. Throws InputError.
   virtual void Bind(mjModel* m, const std::string& model_name) = 0;
-  // Before every physics step, at time t [s].
-  virtual void BeforeStep(mjModel* m, mjData* d, double t_s) const = 0;
+  // Before every physics step, at time t [s], with the path coordinate x_path the reference has
+  // reached [m].
+  virtual void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const = 0;
   // The workpiece's initial state, written into d after mj_resetData (default: the model's
   // qpos0, which is what mj_resetData leaves).
   virtual void ResetState(const mjModel* /*m*/, mjData* /*d*/) const {}
 
-  // Heights the roller works at above world x, for the load-time reach check [m]: the surface
-  // at rest (*hi) and the lowest it is expected to yield to under the force f (*lo).
+  // Heights the roller works at above world x (a plant whose tool does not travel: at path
+  // coordinate x) [m]: the surface at rest (*hi), where the plant starts the roller's approach,
+  // and the lowest it is expected to yield to under the force f (*lo), for the arm's reach check.
   virtual void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const = 0;
   // The JSON pointer to name when the surface's shape takes the path out of the arm's reach.
   virtual std::string ShapePointer() const = 0;
 
   // Extra per-tick columns (names carry units) and their values at the current state; x is
-  // the roller's x [m].
+  // the roller's x (a plant whose tool does not travel: the path coordinate) [m].
   virtual const std::vector<std::string>& ExtraNames() const = 0;
   virtual void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const = 0;
 
@@ -62,9 +64,19 @@ class Workpiece {
   virtual std::string RuntimeNote() const = 0;
 };
 
-// host with the fragment's pieces pasted in: worldbody pieces before </worldbody>, defaults
-// before the last </default>, every other piece into its section (created before </mujoco>
-// when the host has none).
+// host with the fragment's pieces pasted in: worldbody pieces on the line after the host's
+// kWorkpieceMarker when it has one (so the host decides where the workpiece's bodies come in
+// its body order), else before </worldbody>; defaults before the last </default>; every other
+// piece into its section (created before </mujoco> when the host has none).
+constexpr const char* kWorkpieceMarker = "<!-- the workpiece -->";
 std::string MergeFragment(std::string host, const MjcfFragment& f);
+
+// The text of models/<file> with the workpiece's fragment merged in; throws InputError naming
+// the model file when the workpiece does not fit it.
+std::string ModelWithWorkpiece(const std::string& file, const Workpiece& wp);
+
+// The ids of the fragment's surface geoms in m; throws InputError naming a missing one.
+std::vector<int> SurfaceGeomIds(const mjModel* m, const MjcfFragment& f,
+                                const std::string& model_name);
 
 }  // namespace fb

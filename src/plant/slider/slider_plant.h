@@ -1,15 +1,17 @@
 // The paper's §IV reference plant: a tool of mass m on a vertical slide with viscous and
 // Coulomb friction (eq. 48), driven by a PD position servo that believes the mass is m''
-// (model mismatch), pressing a roller on a plate carried by the spring k_e(t) (eq. 47).
-// For this 1-DOF plant the surface profile is the plate's rest height over time: the profile
-// evaluated at the path coordinate the reference x has reached.
+// (model mismatch), pressing a roller on a workpiece: the spring plate of paper §IV
+// (plant/spring_plate/, k_e(t) of eq. 47). The tool does not travel along x, so for this 1-DOF
+// plant the surface profile is the plate's rest height over time (PlateProfile::kRestHeight):
+// the profile evaluated at the path coordinate the reference x has reached.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "plant/mujoco/mujoco_plant.h"
-#include "plant/spring_plate/spring_plate.h"
+#include "plant/mujoco/workpiece.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -57,14 +59,20 @@ struct SliderServo {
 
 class SliderPlant final : public MujocoPlant {
  public:
-  // Loads models/<plant.model> and writes the scenario's parameters into it.
-  explicit SliderPlant(const Scenario& s);
+  // The height of the floor in models/slider.xml, where a workpiece's mount stands [m].
+  static constexpr double kFloorZ_m = -0.12;
+
+  // Loads models/<plant.model>, pastes the workpiece's fragment in at the model's workpiece
+  // marker and writes the scenario's parameters.
+  SliderPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece);
 
   void Reset() override;
-  double InitialZ() const override { return initial_gap_m_; }
+  double InitialZ() const override { return initial_z_m_; }
   const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
   const double* Extras() const override { return extras_.data(); }
   std::vector<std::string> EffortNames() const override { return {"servo_force_N"}; }
+
+  const Workpiece& workpiece() const { return *workpiece_; }
 
  protected:
   void BeginTick(Tick k, double x_c_m, double z_c_m) override;
@@ -72,15 +80,13 @@ class SliderPlant final : public MujocoPlant {
   void AfterForward(double x_path_m) override;
 
  private:
+  std::unique_ptr<Workpiece> workpiece_;
   SliderServo servo_;
-  SpringStiffness stiffness_;
-  SurfaceProfile profile_;
-  double initial_gap_m_;
-  double plate_weight_N_;
+  double start_x_m_ = 0.0, initial_z_m_ = 0.0;
   double last_servo_force_N_ = 0.0;
   // Fine interpolation of the command over the current tick: from z_from_ at t_k to z_to_.
   double z_from_ = 0.0, z_to_ = 0.0, tick_t0_ = 0.0;
-  int tool_qpos_, tool_dof_, plate_qpos_, plate_dof_, plate_jnt_, servo_act_;
+  int tool_qpos_, tool_dof_, servo_act_;
   std::vector<std::string> extra_names_;
   std::vector<double> extras_;
 };

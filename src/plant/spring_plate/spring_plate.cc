@@ -57,24 +57,32 @@ std::string F(double v) { return MjcfNumber(v); }
 // Half thickness and half width of the plate [m]; the roller is 0.07 m long with its caps.
 constexpr double kPlateHalfThickness_m = 0.01;
 constexpr double kPlateHalfWidth_m = 0.04;
+// Half length of the kRestHeight plate, under the tool at x = 0 [m].
+constexpr double kRestPlateHalfLength_m = 0.12;
 
 }  // namespace
 
-SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.As<SpringPlateParams>()) {
+SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
+    : w_(s.workpiece.As<SpringPlateParams>()), how_(how) {
   const TaskParams& t = s.task;
+  const bool shaped = how_ == PlateProfile::kShape;
   stiffness_ = w_.Stiffness();
   profile_ = w_.Profile(t.path_start_x_m);
   const double x0 = t.path_start_x_m;
   const double travel = t.PathTravel_m();
-  const double x_lo = std::min(x0, x0 + travel) - w_.plate_overhang_m;
-  const double x_hi = std::max(x0, x0 + travel) + w_.plate_overhang_m;
-  const int n = profile_.type == ProfileType::kSine
+  const double x_lo =
+      shaped ? std::min(x0, x0 + travel) - w_.plate_overhang_m : -kRestPlateHalfLength_m;
+  const double x_hi =
+      shaped ? std::max(x0, x0 + travel) + w_.plate_overhang_m : kRestPlateHalfLength_m;
+  const int n = shaped && profile_.type == ProfileType::kSine
                     ? std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / w_.profile_segment_m)))
                     : 1;
+  auto top = [&](double x) { return shaped ? profile_.HeightAt(x) : 0.0; };
 
   std::ostringstream wb, c;
   double z_min = 0.0;
-  wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.ProfileName() << ", " << n
+  wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.ProfileName()
+     << (shaped ? " as its shape, " : " as its rest height, ") << n
      << " segment(s) from x = " << F(x_lo) << " to " << F(x_hi) << " m -->\n"
      << "    <body name=\"plate\" pos=\"0 0 0\">\n"
      << "      <joint name=\"plate_z\" type=\"slide\" axis=\"0 0 1\" stiffness=\""
@@ -82,7 +90,7 @@ SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.As<SpringPlateParam
   for (int i = 0; i < n; ++i) {
     // Segment i is the chord from (xa, ha) to (xb, hb); the box hangs below it.
     const double xa = x_lo + (x_hi - x_lo) * i / n, xb = x_lo + (x_hi - x_lo) * (i + 1) / n;
-    const double ha = profile_.HeightAt(xa), hb = profile_.HeightAt(xb);
+    const double ha = top(xa), hb = top(xb);
     const double len = std::hypot(xb - xa, hb - ha);
     const double ux = (xb - xa) / len, uz = (hb - ha) / len;
     const double cx = 0.5 * (xa + xb) + kPlateHalfThickness_m * uz;
@@ -92,20 +100,21 @@ SpringPlate::SpringPlate(const Scenario& s) : w_(s.workpiece.As<SpringPlateParam
     wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << F(cx) << " 0 " << F(cz)
        << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
        << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
-    c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name
-      << "\" condim=\"1\" solref=\"" << F(w_.contact_timeconst_s) << " 1\" solimp=\""
-      << F(w_.contact_impedance) << " " << F(w_.contact_impedance) << " 0.001\"/>\n";
+    c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name << "\" "
+      << (shaped ? "condim=\"1\"" : "condim=\"3\" friction=\"0.3 0.3 0.005 0.0001 0.0001\"")
+      << " solref=\"" << F(w_.contact_timeconst_s) << " 1\" solimp=\"" << F(w_.contact_impedance)
+      << " " << F(w_.contact_impedance) << " 0.001\"/>\n";
     fragment_.surface_geoms.push_back(name);
   }
   wb << "    </body>\n";
   const double x_mid = 0.5 * (x_lo + x_hi);
-  wb << "    <geom name=\"plate_mount\" type=\"cylinder\" fromto=\"" << F(x_mid) << " 0 -0.4 "
-     << F(x_mid) << " 0 " << F(z_min - 2.5 * kPlateHalfThickness_m)
+  wb << "    <geom name=\"plate_mount\" type=\"cylinder\" fromto=\"" << F(x_mid) << " 0 "
+     << F(floor_z_m) << " " << F(x_mid) << " 0 " << F(z_min - 2.5 * kPlateHalfThickness_m)
      << "\" size=\"0.008\" material=\"steel\"/>\n";
   fragment_.worldbody = wb.str();
   fragment_.contact = c.str();
   fragment_.asset = "    <material name=\"plate\" rgba=\"0.85 0.55 0.25 1\"/>\n";
-  extra_names_ = {"plate_z_m", "surface_z_m", "k_e_N_per_m"};
+  extra_names_ = {"plate_z_m", shaped ? "surface_z_m" : "surface_rest_z_m", "k_e_N_per_m"};
 }
 
 void SpringPlate::Bind(mjModel* m, const std::string& model_name) {
@@ -113,15 +122,24 @@ void SpringPlate::Bind(mjModel* m, const std::string& model_name) {
   plate_jnt_ = RequireId(m, mjOBJ_JOINT, "plate_z", model_name);
   plate_qpos_ = m->jnt_qposadr[plate_jnt_];
   plate_dof_ = m->jnt_dofadr[plate_jnt_];
-  SetSubtreeMass(m, plate_body_, w_.plate_mass_kg);
+  // The plate is one body: its mass is set exactly, its inertia scaled with it.
+  const double scale = w_.plate_mass_kg / m->body_mass[plate_body_];
+  m->body_mass[plate_body_] = w_.plate_mass_kg;
+  for (int i = 0; i < 3; ++i) m->body_inertia[3 * plate_body_ + i] *= scale;
 }
 
-void SpringPlate::BeforeStep(mjModel* m, mjData* d, double t_s) const {
+void SpringPlate::BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const {
   m->jnt_stiffness[plate_jnt_] = stiffness_.At(t_s);
+  if (how_ == PlateProfile::kRestHeight) m->qpos_spring[plate_qpos_] = profile_.HeightAt(x_path_m);
   d->qfrc_applied[plate_dof_] = m->body_subtreemass[plate_body_] * (-m->opt.gravity[2]);
 }
 
 std::string SpringPlate::RuntimeNote() const {
+  if (how_ == PlateProfile::kRestHeight)
+    return "the spring plate: plate_z's stiffness k_e(t) (paper eq. 47; written here: k_e(0)) "
+           "and its springref, the plate's rest height under the path (the profile; written "
+           "here: 0), and the fixture force that carries the plate's weight (applied force on "
+           "plate_z).";
   return "the spring plate: plate_z's stiffness k_e(t) (paper eq. 47; written here: k_e(0)) "
          "and the fixture force that carries the plate's weight (applied force on plate_z).";
 }
@@ -134,7 +152,8 @@ void SpringPlate::SurfaceBand(double x_m, double force_N, double* lo_m, double* 
 
 void SpringPlate::Extras(const mjModel* m, const mjData* d, double x_m, double* out) const {
   out[0] = d->qpos[plate_qpos_];
-  out[1] = profile_.HeightAt(x_m) + d->qpos[plate_qpos_];
+  out[1] = how_ == PlateProfile::kShape ? profile_.HeightAt(x_m) + d->qpos[plate_qpos_]
+                                        : m->qpos_spring[plate_qpos_];
   out[2] = m->jnt_stiffness[plate_jnt_];
 }
 

@@ -98,35 +98,56 @@ struct SpringPlateParams {
 // k_e(t) stays positive; the contact time constant is one MuJoCo does not clamp.
 std::string CheckSpringPlate(const SpringPlateParams& p, const SectionContext& cx);
 
-// The paper's §IV environment under the arm: a rigid plate on a vertical spring k_e(t) (eq. 47,
-// written into the model before every step), its top face shaped like the profile along x —
-// one box for plane and slope (exact), a row of thin boxes along the sine, each a chord of it
-// (profile_segment_m; the chord error A (2π/λ)² s² / 8 is 1.5 µm at 1 mm). The plate at rest
-// has its top face on the profile, which is 0 at the start of the path; a fixture carries the
-// plate's weight. The plate spans the path plus plate_overhang_m at both ends.
-// The roller-plate contact is frictionless (condim 1): the roller spins freely, so an ideal one
-// feels no tangential force. With friction, the roller touching two adjacent chords at once
-// cannot roll at both contact points and the friction constraints fight (force spikes of up
-// to 8 N and single-tick contact losses at every junction of the sine's boxes).
+// How the profile reaches the roller.
+enum class PlateProfile {
+  // The plate's top face has the profile's shape along x: for a tool that travels along the
+  // path (the arm). Frictionless contact (see SpringPlate).
+  kShape,
+  // A flat plate, 0.24 m long under the tool at x = 0, whose rest height is the profile at the
+  // path coordinate the reference has reached: for a tool that does not travel (the 1-DOF
+  // slider of paper §IV). The roller meets one flat box, so the contact keeps friction
+  // (condim 3, μ = 0.3).
+  kRestHeight,
+};
+
+// The paper's §IV environment, the one spring plate of both plants: a rigid plate on a vertical
+// spring k_e(t) (eq. 47, written into the model before every step); a fixture carries the
+// plate's weight, so that the plate at rest has its top face on the profile, which is 0 at the
+// start of the path. The MJCF (body "plate" with the slide "plate_z", geoms plate_seg<i>, a
+// mount, pairs with the host's geom "roller") is pasted into the plant's model.
+// kShape: the top face is shaped like the profile along x — one box for plane and slope
+// (exact), a row of thin boxes along the sine, each a chord of it (profile_segment_m; the chord
+// error A (2π/λ)² s² / 8 is 1.5 µm at 1 mm); the plate spans the path plus plate_overhang_m at
+// both ends. The roller-plate contact is frictionless (condim 1): the roller spins freely, so an
+// ideal one feels no tangential force. With friction, the roller touching two adjacent chords
+// at once cannot roll at both contact points and the friction constraints fight (force spikes
+// of up to 8 N and single-tick contact losses at every junction of the sine's boxes).
+// kRestHeight: one flat box; the profile moves the spring's rest position (springref).
 class SpringPlate final : public Workpiece {
  public:
-  // Reads /workpiece (type spring_plate) and the path extent from /task.
-  explicit SpringPlate(const Scenario& s);
+  // Reads /workpiece (type spring_plate) and the path extent from /task. floor_z_m is the
+  // height of the host's floor, where the plate's mount stands (the picture only).
+  SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m);
 
   const MjcfFragment& Fragment() const override { return fragment_; }
   void Bind(mjModel* m, const std::string& model_name) override;
-  void BeforeStep(mjModel* m, mjData* d, double t_s) const override;
+  void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const override;
   void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
   std::string ShapePointer() const override { return "/workpiece/profile"; }
+  // plate_z_m (the plate off its rest position), then kShape: surface_z_m (the top face under
+  // the roller), kRestHeight: surface_rest_z_m (the rest height, the profile under the path);
+  // k_e_N_per_m.
   const std::vector<std::string>& ExtraNames() const override { return extra_names_; }
   void Extras(const mjModel* m, const mjData* d, double x_m, double* out) const override;
   std::string RuntimeNote() const override;
 
   const SurfaceProfile& profile() const { return profile_; }
   const SpringStiffness& stiffness() const { return stiffness_; }
+  PlateProfile how() const { return how_; }
 
  private:
   SpringPlateParams w_;
+  PlateProfile how_;
   SpringStiffness stiffness_;
   SurfaceProfile profile_;
   MjcfFragment fragment_;

@@ -90,7 +90,7 @@ std::string TapeWorkpiece::RuntimeNote() const {
   return "the tape: nothing (its support does not move)." + reset;
 }
 
-void TapeWorkpiece::BeforeStep(mjModel* /*m*/, mjData* d, double t_s) const {
+void TapeWorkpiece::BeforeStep(mjModel* /*m*/, mjData* d, double t_s, double /*x_path_m*/) const {
   binding_->BeforeStep(d, t_s);
 }
 
