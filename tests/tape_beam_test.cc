@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "core/config.h"
-#include "plant/mujoco_guard.h"
-#include "plant/mujoco_plant.h"
-#include "plant/tape_model.h"
-#include "plant/tape_probe.h"
+#include "plant/mujoco/mujoco_guard.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/tape/tape_model.h"
 #include "support/mujoco_test.h"
+#include "validation/tape_probe.h"
 
 namespace fb {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "record/outputs.h"
 #include "record/renderer.h"
 

@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/mujoco_guard.h"
 #include "record/render/render_internal.h"
 
 namespace fb {

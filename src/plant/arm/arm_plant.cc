@@ -1,12 +1,12 @@
-#include "plant/arm_plant.h"
+#include "plant/arm/arm_plant.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
 #include "core/text.h"
-#include "plant/model_files.h"
-#include "plant/mujoco_guard.h"
+#include "plant/mujoco/model_files.h"
+#include "plant/mujoco/mujoco_guard.h"
 
 namespace fb {
 namespace {
@@ -16,17 +16,6 @@ const char* const kActuators[2] = {"shoulder_servo", "elbow_servo"};
 // The reach check samples the path and the heights at least this finely [m].
 constexpr double kReachStep_m = 1e-3;
 constexpr int kMaxReachSamples = 20000;
-
-std::string BuildMjcf(const Scenario& s, const ArmWorkpiece& wp) {
-  const std::string file = s.plant.As<ArmParams>().model;
-  const std::string path = ModelsDir() + "/" + file;
-  try {
-    return MergeFragment(ReadModelFile(file), wp.Fragment());
-  } catch (const InputError& e) {
-    if (std::string(e.what()).rfind(path, 0) == 0) throw;
-    throw InputError(path + ": " + e.what());  // the workpiece does not fit this model
-  }
-}
 
 void SetBodyMass(mjModel* m, int body, double mass_kg) {
   const double scale = mass_kg / m->body_mass[body];
@@ -119,9 +108,10 @@ std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 
-ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
-    : MujocoPlant(BuildMjcf(s, *workpiece), s.plant.As<ArmParams>().model, s.period_s(),
-                  s.timestep_s(), IntegratorFromName(s.physics.integrator)),
+ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
+    : MujocoPlant(ModelWithWorkpiece(s.plant.As<ArmParams>().model, *workpiece),
+                  s.plant.As<ArmParams>().model, s.period_s(), s.timestep_s(),
+                  IntegratorFromName(s.physics.integrator)),
       workpiece_(std::move(workpiece)) {
   const ArmParams& p = s.plant.As<ArmParams>();
   const std::string& name = model_name();
@@ -179,12 +169,7 @@ ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<ArmWorkpiece> workpiece)
     mm->dof_frictionloss[dof_[i]] = p.coulomb_friction_N * r;
   }
 
-  std::vector<int> surface_geoms;
-  for (const std::string& gname : workpiece_->Fragment().surface_geoms)
-    surface_geoms.push_back(RequireId(mm, mjOBJ_GEOM, gname.c_str(), name));
-  is_workpiece_geom_.assign(mm->ngeom, 0);
-  for (int id : surface_geoms) is_workpiece_geom_[id] = 1;
-  SetContactGeoms({roller_geom_}, surface_geoms);
+  SetContactGeoms({roller_geom_}, SurfaceGeomIds(mm, workpiece_->Fragment(), name));
   SetForceSensor(RequireId(mm, mjOBJ_SENSOR, "ft_force", name),
                  RequireId(mm, mjOBJ_SITE, "ft_site", name), sensor);
   FinishModel(
@@ -281,10 +266,10 @@ void ArmPlant::BeginTick(Tick k, double /*x_c_m*/, double /*z_c_m*/) {
   tick_t0_ = TickTime(k, period_s());
 }
 
-void ArmPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double /*x_path_m*/) {
+void ArmPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double x_path_m) {
   mjModel* mm = m();
   mjData* dd = d();
-  workpiece_->BeforeStep(mm, dd, t_s);
+  workpiece_->BeforeStep(mm, dd, t_s, x_path_m);
   // The joint servos, at the physics rate, on the finely interpolated targets.
   const double s = std::clamp((t_s - tick_t0_) / period_s(), 0.0, 1.0);
   const double from[2] = {q_from_.q1, q_from_.q2}, to[2] = {q_to_.q1, q_to_.q2};
@@ -307,27 +292,13 @@ void ArmPlant::AfterForward(double /*x_path_m*/) {
   const mjtNum* rp = dd->geom_xpos + 3 * roller_geom_;
   reading_.x_m = rp[0];
   reading_.z_m = rp[2] - kin_.geometry().roller_radius_m;
-  // The contact force on the workpiece in world coordinates: the contact frame's rows are the
-  // normal (from geom1 to geom2) and two tangents; the force pushes geom2 along the normal.
-  double f_z = 0.0, f_n = 0.0;
-  for (int i = 0; i < dd->ncon; ++i) {
-    const mjContact& c = dd->contact[i];
-    const bool wp1 = is_workpiece_geom_[c.geom1] != 0, wp2 = is_workpiece_geom_[c.geom2] != 0;
-    if (!((c.geom1 == roller_geom_ && wp2) || (c.geom2 == roller_geom_ && wp1))) continue;
-    mjtNum w[6];
-    mj_contactForce(mm, dd, i, w);
-    const double on_wp_z = c.frame[2] * w[0] + c.frame[5] * w[1] + c.frame[8] * w[2];
-    f_z -= wp2 ? on_wp_z : -on_wp_z;
-    f_n += w[0];
-  }
-  reading_.f_true_N = f_z;
   const JointAngles q = Joints();
   extras_[0] = tau_[0];
   extras_[1] = tau_[1];
   extras_[2] = q.q1;
   extras_[3] = q.q2;
   extras_[4] = kin_.Tilt(q);
-  extras_[5] = f_n;
+  extras_[5] = f_normal_N();
   workpiece_->Extras(mm, dd, reading_.x_m, extras_.data() + 6);
 }
 

@@ -1,4 +1,4 @@
-#include "plant/arm_tape.h"
+#include "plant/tape/tape_workpiece.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include "core/errors.h"
 #include "core/text.h"
-#include "plant/mujoco_guard.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/mujoco_guard.h"
+#include "plant/mujoco/mujoco_plant.h"
 
 namespace fb {
 namespace {
@@ -31,7 +31,7 @@ TapeWorkpiece::TapeWorkpiece(const Scenario& s)
 
   // The static shape under gravity, settled at the scenario's timestep (Euler: the settle's
   // heavy damping needs MuJoCo's implicit treatment of joint damping).
-  ProbeOptions o;
+  TapeSettleOptions o;
   o.timestep_s = s.timestep_s();
   rest_ = ComputeTapeRestPose(params_, o);
   if (!rest_.settled || !rest_.warnings.empty())
@@ -90,7 +90,7 @@ std::string TapeWorkpiece::RuntimeNote() const {
   return "the tape: nothing (its support does not move)." + reset;
 }
 
-void TapeWorkpiece::BeforeStep(mjModel* /*m*/, mjData* d, double t_s) const {
+void TapeWorkpiece::BeforeStep(mjModel* /*m*/, mjData* d, double t_s, double /*x_path_m*/) const {
   binding_->BeforeStep(d, t_s);
 }
 

@@ -24,10 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "plant/arm_workpiece.h"
-#include "plant/tape_model.h"
-#include "plant/tape_params.h"
-#include "plant/tape_probe.h"
+#include "plant/mujoco/workpiece.h"
+#include "plant/tape/beam_theory.h"
+#include "plant/tape/tape_model.h"
+#include "plant/tape/tape_params.h"
+#include "plant/tape/tape_rest_pose.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -35,7 +36,7 @@ namespace fb {
 // How far the roller's rim must stay from either end of the tape (the clamp jaws) [m].
 constexpr double kJawClearance_m = 0.01;
 
-class TapeWorkpiece final : public ArmWorkpiece {
+class TapeWorkpiece final : public Workpiece {
  public:
   // Reads /workpiece (type tape) and the path extent from /task; computes the rest pose.
   // Throws InputError when the tape does not settle under gravity.
@@ -44,7 +45,7 @@ class TapeWorkpiece final : public ArmWorkpiece {
   const MjcfFragment& Fragment() const override { return fragment_; }
   // Finds the tape, checks the path against the tape's ends and tabulates the rest surface.
   void Bind(mjModel* m, const std::string& model_name) override;
-  void BeforeStep(mjModel* m, mjData* d, double t_s) const override;
+  void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const override;
   void ResetState(const mjModel* m, mjData* d) const override;
   void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
   std::string ShapePointer() const override { return "/workpiece/top_z_m"; }
