@@ -6,18 +6,24 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
+# A build without off-screen rendering runs every suite without key frames, and says so once.
+KEY=()
+if build/forcebench --version | grep -q "rendering: none"; then
+  echo "note: this build has no off-screen rendering (OSMesa): no key frames are written"
+  KEY=(--no-key-frames)
+fi
 echo
 echo "== paper simulation suite (paper §IV): slider on the spring plate =="
-build/forcebench run scenarios/paper-sim/ --out results
+build/forcebench run scenarios/paper-sim/ --out results "${KEY[@]}"
 echo
 echo "== the same suite on the 2-DOF arm =="
-build/forcebench run scenarios/arm-sim/ --out results
+build/forcebench run scenarios/arm-sim/ --out results "${KEY[@]}"
 echo
 echo "== arm vs slider (true force) =="
 build/forcebench compare results results --prefix sim-arm- sim-slider-
 echo
 echo "== paper experiment suite (paper §V): the arm on the steel tape, f_d = 3 N, 50 s each =="
-build/forcebench run scenarios/paper-exp/ --out results
+build/forcebench run scenarios/paper-exp/ --out results "${KEY[@]}"
 echo
 echo "== key frames: results/<run>/key_frames/<moment>.png and results/<run>/contact_sheet.png =="
 n=$(find results -mindepth 2 -maxdepth 2 -name contact_sheet.png | wc -l)
@@ -25,5 +31,5 @@ if [ "$n" -gt 0 ]; then
   echo "$n contact sheets, e.g. results/sim-slider-plane-dahi-exp/contact_sheet.png," \
     "results/sim-arm-sine-dahi-exp/contact_sheet.png, results/exp-clamped-dahi-exp/contact_sheet.png"
 else
-  echo "no contact sheets: this build has no off-screen rendering (see above)"
+  echo "no contact sheets (see the note above)"
 fi

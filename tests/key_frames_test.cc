@@ -145,6 +145,15 @@ TEST(KeyFramesSweep, OffUnlessTheSweepFileAsks) {
   EXPECT_EQ(asked[0].scenario["outputs"]["key_frames"], true);
 }
 
+TEST(KeyFramesCli, VersionSaysWhetherThisBuildRenders) {
+  const test::CliResult r = test::RunCli("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("MuJoCo 2.2.2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(RenderingAvailable() ? "rendering: OSMesa" : "rendering: none"),
+            std::string::npos)
+      << r.out;
+}
+
 #if FB_HAVE_RENDER
 
 using test::DecodePng;

@@ -3,6 +3,8 @@
 // This is the boundary of the program: every exception ends here as one line on stderr and an
 // exit code (SPEC §9): 2 for bad input or an environment that cannot work (a missing model, a
 // full disk, no memory), 1 for an internal error, worded as such.
+#include <mujoco/mujoco.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -13,8 +15,10 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "core/build_info.h"
 #include "core/errors.h"
 #include "core/text.h"
+#include "record/renderer.h"
 
 namespace {
 
@@ -72,6 +76,14 @@ int Run(CLI::App& app, int argc, char** argv, const int& exit_code) {
   }
 }
 
+// "forcebench 0.x.y (MuJoCo 2.2.2, rendering: OSMesa)": what this binary can do.
+std::string VersionText() {
+  const int v = mj_version();
+  return std::string("forcebench ") + fb::kVersion + " (MuJoCo " + std::to_string(v / 100) + "." +
+         std::to_string(v / 10 % 10) + "." + std::to_string(v % 10) +
+         ", rendering: " + (fb::RenderingAvailable() ? "OSMesa" : "none") + ")";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,6 +93,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "forcebench: reproducible benchmarks of robot contact force-tracking controllers.\n"
         "Exit codes: 0 ok, 1 a run diverged or a check failed, 2 bad input."};
+    app.set_version_flag("--version", VersionText(), "print the version and what this build has");
     app.require_subcommand(1);
     int exit_code = fb::kExitOk;
     fb::AddRunCommand(app, &exit_code);
