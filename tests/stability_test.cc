@@ -167,6 +167,16 @@ TEST(Stability, OneContactLossIsNotEnough) {
   EXPECT_EQ(st.verdict, Verdict::kSettled) << st.reason;
 }
 
+// Bounced off once and never back: the error is a constant -f_d, nothing oscillates, and yet
+// the run has not settled.
+TEST(Stability, ContactLostForGoodIsUnstable) {
+  const Synth s = Make([](double t) { return t >= 3.0 ? -kFd : 0.0; });
+  const Stability st = Judge(s);
+  EXPECT_EQ(st.contact_losses, 1);
+  EXPECT_EQ(st.verdict, Verdict::kUnstable) << st.reason;
+  EXPECT_NE(st.reason.find("not regained by t = 4.996 s"), std::string::npos) << st.reason;
+}
+
 TEST(Stability, NonFiniteForceIsUnstable) {
   const Synth s = Make([](double t) { return t > 4.0 ? std::nan("") : 0.0; });
   EXPECT_EQ(Judge(s).verdict, Verdict::kUnstable);

@@ -120,6 +120,16 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
     s.reason = Format("contact lost %g times while tracking", s.contact_losses);
     return s;
   }
+  // A run that bounced off the surface and stayed off leaves no residual to judge (the error
+  // is a constant -f_d) but has not settled: the last tracking sample decides.
+  std::size_t last = n;
+  for (std::size_t k = 0; k < n; ++k)
+    if (w.Contains(t[k])) last = k;
+  if (s.contact_losses >= 1 && last < n && !(f[last] > cfg.contact_threshold_N)) {
+    s.verdict = Verdict::kUnstable;
+    s.reason = Format("contact lost while tracking and not regained by t = %g s", t[last]);
+    return s;
+  }
   if (!judged) {
     s.verdict = Verdict::kUndetermined;
     s.reason = Format("the tracking window holds too little of the run to judge (%g s)",

@@ -14,7 +14,8 @@
 //   n = sign changes of r in the end segment, counted with hysteresis ±A_min/2
 //
 //   unstable     the force is not finite; or contact is lost (a drop below the contact
-//                threshold) at least contact_losses times inside the tracking window; or
+//                threshold) at least contact_losses times inside the tracking window, or
+//                lost there and not regained by the window's last sample; or
 //                A_end ≥ A_min, n ≥ 2·min_cycles and A_end ≥ growth_ratio · A_start
 //                (an oscillation that grows)
 //   oscillating  A_end ≥ A_min and n ≥ 2·min_cycles (a sustained oscillation, not growing)
