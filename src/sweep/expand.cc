@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <set>
 
+#include "control/registry.h"
 #include "core/errors.h"
 #include "core/rng.h"
 #include "runner/run.h"
@@ -250,9 +251,21 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
 }
 
 void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks) {
+  // Only the controller depends on /control/controller: tasks whose scenarios agree on the
+  // rest (a sweep over controller gains) would build the same plant, sensor and reference
+  // from the same values, so those are built (and checked) once; the controller is made for
+  // every task.
+  std::set<std::string> built;
   for (const SweepTask& t : tasks) {
     try {
-      (void)Prepare(LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0));
+      const Scenario s = LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0);
+      ordered_json rest = t.scenario;
+      rest.erase("name");
+      rest["control"].erase("controller");
+      if (built.insert(rest.dump()).second)
+        (void)Prepare(s);
+      else
+        (void)FindController(s.controller.type)->make(s.controller.config, s.period_s());
     } catch (const InputError& e) {
       throw InputError(spec.source + ": " + e.what());
     }

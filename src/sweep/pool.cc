@@ -2,15 +2,18 @@
 
 #include <fcntl.h>
 #include <malloc.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "core/errors.h"
@@ -44,24 +47,73 @@ std::string Stamp() {
   return buf;
 }
 
-// The child: output to logs/<task>.log, run the task, leave without running the parent's
-// atexit handlers or flushing its buffers twice.
-[[noreturn]] void Child(const SweepFolder& f, const SweepTask& t) {
-  const std::string log = f.Path("logs/" + t.name + ".log");
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    close(fd);
+// A worker: a forked process that runs the tasks the pool sends it (their indices into the
+// list to run, on the socket `fd`), one at a time, and answers each index once the task's
+// result or failure record is written. Reusing the process across tasks spares every task a
+// fork, the faults of a fresh heap and an exit. A task that crashes or aborts takes only its
+// worker down, and the pool records it and starts another. Output goes to logs/<task>.log;
+// the worker leaves without running the parent's atexit handlers or flushing its buffers
+// twice.
+[[noreturn]] void Worker(const SweepFolder& f, const std::vector<const SweepTask*>& todo, int fd) {
+  std::uint32_t k = 0;
+  while (recv(fd, &k, sizeof(k), MSG_WAITALL) == static_cast<ssize_t>(sizeof(k))) {
+    const SweepTask& t = *todo.at(k);
+    const std::string log = f.Path("logs/" + t.name + ".log");
+    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out >= 0) {
+      dup2(out, STDOUT_FILENO);
+      dup2(out, STDERR_FILENO);
+      close(out);
+    }
+    int rc = 3;
+    try {
+      rc = RunTaskHere(f, t);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "forcebench: task %s: %s\n", t.name.c_str(), e.what());
+    }
+    std::fflush(nullptr);
+    if (rc != 0) _exit(rc);  // the pool records the exit status as the task's crash
+    if (send(fd, &k, sizeof(k), MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof(k))) _exit(0);
   }
-  int rc = 3;
-  try {
-    rc = RunTaskHere(f, t);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "forcebench: task %s: %s\n", t.name.c_str(), e.what());
+  _exit(0);  // the pool closed its end: no more tasks
+}
+
+struct WorkerSlot {
+  pid_t pid = -1;
+  int fd = -1;                      // the pool's end of the worker's socket
+  const SweepTask* task = nullptr;  // the task it runs, or none (idle)
+  std::uint32_t index = 0;          // that task's index into the list to run
+  Clock::time_point start;
+};
+
+// Forks a worker. The child closes the pool's ends of the other workers' sockets, so that a
+// worker's death is seen as the end of its own socket.
+WorkerSlot StartWorker(const SweepFolder& f, const std::vector<const SweepTask*>& todo,
+                       const std::vector<WorkerSlot>& others) {
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+    throw InputError(std::string("cannot start a worker: ") + strerror(errno));
+  std::fflush(nullptr);  // nothing buffered may be written twice by a child
+  const pid_t pid = fork();
+  if (pid < 0) throw InputError(std::string("cannot start a worker: ") + strerror(errno));
+  if (pid == 0) {
+    close(sv[0]);
+    for (const WorkerSlot& w : others) close(w.fd);
+    Worker(f, todo, sv[1]);
   }
-  std::fflush(nullptr);
-  _exit(rc);
+  close(sv[1]);
+  WorkerSlot w;
+  w.pid = pid;
+  w.fd = sv[0];
+  return w;
+}
+
+// The wait status of a worker that has ended.
+int Reap(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw InputError(std::string("waiting for workers: ") + strerror(errno));
+  return status;
 }
 
 }  // namespace
@@ -107,34 +159,28 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
                  rep.skipped, rep.total);
 
   const auto t0 = Clock::now();
-  std::map<pid_t, std::pair<const SweepTask*, Clock::time_point>> running;
+  std::vector<WorkerSlot> workers;
   size_t next = 0;
   int done = 0;
-  std::fflush(nullptr);  // nothing buffered may be written twice by a child
   // Freed heap the workers would otherwise copy page by page on first write (copy-on-write).
   malloc_trim(0);
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < opt.jobs) {
-      const SweepTask* t = todo[next++];
-      const pid_t pid = fork();
-      if (pid < 0) throw InputError(std::string("cannot start a worker: ") + strerror(errno));
-      if (pid == 0) Child(f, *t);
-      running[pid] = {t, Clock::now()};
+  // Hands the next task to an idle worker (starting one when there are fewer than -j);
+  // false when the worker turned out to be gone (it is reaped and dropped).
+  auto assign = [&](WorkerSlot& w) {
+    const auto k = static_cast<std::uint32_t>(next);
+    if (send(w.fd, &k, sizeof(k), MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof(k))) return false;
+    w.task = todo[next++];
+    w.index = k;
+    w.start = Clock::now();
+    return true;
+  };
+  // Bookkeeping for a finished task: its crash record, outcome, log line and progress.
+  auto finish = [&](const SweepTask& t, double task_s, bool crashed, int status) {
+    if (crashed) {
+      const bool signaled = WIFSIGNALED(status);
+      const int code = signaled ? WTERMSIG(status) : WEXITSTATUS(status);
+      RecordTaskFailure(f, t, "crashed", CrashReason(signaled, code));
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw InputError(std::string("waiting for workers: ") + strerror(errno));
-    }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const SweepTask& t = *it->second.first;
-    const double task_s = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-    running.erase(it);
-    const bool signaled = WIFSIGNALED(status);
-    const int code = signaled ? WTERMSIG(status) : WEXITSTATUS(status);
-    if (signaled || code != 0) RecordTaskFailure(f, t, "crashed", CrashReason(signaled, code));
     const std::string outcome = TaskOutcome(f, t);
     ++done;
     ++rep.ran;
@@ -144,7 +190,7 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
     std::fprintf(log, "%s task %d %s %s: %s (%.2f s)\n", Stamp().c_str(), t.index, t.id.c_str(),
                  t.name.c_str(), outcome.c_str(), task_s);
     std::fflush(log);
-    if (opt.quiet) continue;
+    if (opt.quiet) return;
     if (opt.progress) {
       const int width = 30;
       const int fill = static_cast<int>(width * done / std::max<size_t>(todo.size(), 1));
@@ -157,7 +203,63 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
       std::fprintf(stderr, "[%d/%zu] %s: %s (%.2f s, %s left)\n", done, todo.size(), t.name.c_str(),
                    outcome.c_str(), task_s, Duration(left).c_str());
     }
+  };
+  for (;;) {
+    for (WorkerSlot& w : workers)
+      if (w.task == nullptr && next < todo.size() && !assign(w)) {
+        Reap(w.pid);
+        close(w.fd);
+        w.pid = -1;
+      }
+    workers.erase(std::remove_if(workers.begin(), workers.end(),
+                                 [](const WorkerSlot& w) { return w.pid < 0; }),
+                  workers.end());
+    while (next < todo.size() && static_cast<int>(workers.size()) < opt.jobs) {
+      workers.push_back(StartWorker(f, todo, workers));
+      if (!assign(workers.back()))
+        throw InputError("cannot start a worker: it ended before its first task");
+    }
+    std::vector<pollfd> busy;
+    for (const WorkerSlot& w : workers)
+      if (w.task != nullptr) busy.push_back({w.fd, POLLIN, 0});
+    if (busy.empty()) break;
+    if (poll(busy.data(), busy.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(std::string("waiting for workers: ") + strerror(errno));
+    }
+    for (const pollfd& p : busy) {
+      if (p.revents == 0) continue;
+      WorkerSlot& w = *std::find_if(workers.begin(), workers.end(),
+                                    [&](const WorkerSlot& x) { return x.fd == p.fd; });
+      const SweepTask& t = *w.task;
+      const double task_s = std::chrono::duration<double>(Clock::now() - w.start).count();
+      std::uint32_t k = 0;
+      const bool answered =
+          recv(w.fd, &k, sizeof(k), MSG_WAITALL) == static_cast<ssize_t>(sizeof(k)) && k == w.index;
+      w.task = nullptr;
+      if (answered) {
+        // The next task first, so the worker does not wait on this one's bookkeeping.
+        if (next < todo.size() && !assign(w)) {
+          Reap(w.pid);
+          close(w.fd);
+          w.pid = -1;
+        }
+        finish(t, task_s, false, 0);
+      } else {
+        // The worker died with the task: its wait status is the task's outcome.
+        const int status = Reap(w.pid);
+        close(w.fd);
+        w.pid = -1;
+        finish(t, task_s, !(WIFEXITED(status) && WEXITSTATUS(status) == 0),
+               WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : status);
+      }
+    }
+    workers.erase(std::remove_if(workers.begin(), workers.end(),
+                                 [](const WorkerSlot& w) { return w.pid < 0; }),
+                  workers.end());
   }
+  for (WorkerSlot& w : workers) close(w.fd);  // no more tasks: every worker leaves
+  for (WorkerSlot& w : workers) Reap(w.pid);
   if (opt.progress && !opt.quiet) std::fprintf(stderr, "\r\033[K");
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::fprintf(log, "%s end: ran %d, %d not completed, %.1f s wall\n", Stamp().c_str(), rep.ran,

@@ -116,7 +116,7 @@ SweepTask ReadTask(const SweepFolder& f, int index) {
 }
 
 const std::string& BinaryFingerprint() {
-  static const std::string fp = HexId(Fnv1a64(ReadText("/proc/self/exe")));
+  static const std::string fp = HexId(Fnv1a64Words(ReadText("/proc/self/exe")));
   return fp;
 }
 

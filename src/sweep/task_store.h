@@ -31,7 +31,8 @@ std::vector<SweepTask> ReadTaskList(const SweepFolder& f);
 // Only line `index` of tasks.jsonl (a worker needs one task, not the whole list).
 SweepTask ReadTask(const SweepFolder& f, int index);
 
-// FNV-1a 64 of this executable's file: a result made by another binary is not reused.
+// Fnv1a64Words of this executable's file, hashed once per process: a result made by another
+// binary is not reused.
 const std::string& BinaryFingerprint();
 
 bool TaskComplete(const SweepFolder& f, const SweepTask& t, const std::string& binary);
