@@ -7,7 +7,8 @@
 The kind follows the sweep: random samples give box plots of every metric per base run (with
 the share of unstable runs); one axis gives curves of the metric per base run; two or more
 axes give heat maps of the metric over the first two axes, one panel per base run and value
-of the further axes. Unstable or failed tasks are crossed out. --eq42 draws the paper's
+of the further axes. Unstable or failed tasks are crossed out; stable points whose "verdict"
+metric is "oscillating" are ringed. --eq42 draws the paper's
 bound sigma = b_d T/(m_d + b_d T) and the discrete-time bound sigma = b_d T/m_d on sigma x b_d
 maps (m_d from the scenario); --mark puts a star at (X, Y) on the panels of matching base runs;
 --pareto circles the points on each base run's Pareto front of the sweep's objectives.
@@ -108,6 +109,12 @@ def heatmaps(s, sweep, metric, args, out):
         bx = [r["axes"][ax_x] for r in rows if bad(r)]
         by = [r["axes"][ax_y] for r in rows if bad(r)]
         ax.scatter(bx, by, marker="x", color="red", s=28, label="unstable / failed")
+        # a stable point whose stability verdict (a "verdict" metric) is a sustained oscillation
+        osc = [r for r in rows if not bad(r) and r["metrics"].get("verdict") == "oscillating"]
+        if osc:
+            ax.scatter([r["axes"][ax_x] for r in osc], [r["axes"][ax_y] for r in osc],
+                       marker="o", facecolors="none", edgecolors="white", s=30,
+                       label="oscillating (not growing)")
         if lx:
             ax.set_xscale("log")
         if ly:

@@ -50,6 +50,11 @@ TEST(SweepStudies, SigmaMapReduced) {
   ASSERT_EQ(s["tasks"].size(), 3u);
   const std::string base = "sim-slider-plane-ahi-0.05_T0.004_b_d200_sigma";
   EXPECT_NEAR(Row(s, base + "0.05")["metrics"]["sigma_bound"].get<double>(), 0.8 / 1.8, 1e-9);
+  // The study's rule is the run's own stability verdict: settled or oscillating (bounded, not
+  // growing) is stable. σ = 0.3 holds the slider's friction limit cycle; 0.9 loses contact.
+  EXPECT_EQ(Row(s, base + "0.05")["metrics"]["verdict"], "settled");
+  EXPECT_EQ(Row(s, base + "0.3")["metrics"]["verdict"], "oscillating");
+  EXPECT_EQ(Row(s, base + "0.9")["metrics"]["verdict"], "unstable");
   EXPECT_EQ(Row(s, base + "0.05")["stable"], true);
   EXPECT_EQ(Row(s, base + "0.3")["stable"], true);
   EXPECT_EQ(Row(s, base + "0.9")["stable"], false);
