@@ -47,6 +47,26 @@ std::string Stamp() {
   return buf;
 }
 
+// One task index over a worker's socket; false when the other end has closed. A signal does
+// not cut a message short.
+bool RecvIndex(int fd, std::uint32_t* k) {
+  for (;;) {
+    const ssize_t n = recv(fd, k, sizeof(*k), MSG_WAITALL);
+    if (n == static_cast<ssize_t>(sizeof(*k))) return true;
+    if (n < 0 && errno == EINTR) continue;
+    return false;
+  }
+}
+
+bool SendIndex(int fd, std::uint32_t k) {
+  for (;;) {
+    const ssize_t n = send(fd, &k, sizeof(k), MSG_NOSIGNAL);
+    if (n == static_cast<ssize_t>(sizeof(k))) return true;
+    if (n < 0 && errno == EINTR) continue;
+    return false;
+  }
+}
+
 // A worker: a forked process that runs the tasks the pool sends it (their indices into the
 // list to run, on the socket `fd`), one at a time, and answers each index once the task's
 // result or failure record is written. Reusing the process across tasks spares every task a
@@ -56,7 +76,7 @@ std::string Stamp() {
 // twice.
 [[noreturn]] void Worker(const SweepFolder& f, const std::vector<const SweepTask*>& todo, int fd) {
   std::uint32_t k = 0;
-  while (recv(fd, &k, sizeof(k), MSG_WAITALL) == static_cast<ssize_t>(sizeof(k))) {
+  while (RecvIndex(fd, &k)) {
     const SweepTask& t = *todo.at(k);
     const std::string log = f.Path("logs/" + t.name + ".log");
     const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -73,7 +93,7 @@ std::string Stamp() {
     }
     std::fflush(nullptr);
     if (rc != 0) _exit(rc);  // the pool records the exit status as the task's crash
-    if (send(fd, &k, sizeof(k), MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof(k))) _exit(0);
+    if (!SendIndex(fd, k)) _exit(0);
   }
   _exit(0);  // the pool closed its end: no more tasks
 }
@@ -168,7 +188,7 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
   // false when the worker turned out to be gone (it is reaped and dropped).
   auto assign = [&](WorkerSlot& w) {
     const auto k = static_cast<std::uint32_t>(next);
-    if (send(w.fd, &k, sizeof(k), MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof(k))) return false;
+    if (!SendIndex(w.fd, k)) return false;
     w.task = todo[next++];
     w.index = k;
     w.start = Clock::now();
@@ -234,8 +254,7 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
       const SweepTask& t = *w.task;
       const double task_s = std::chrono::duration<double>(Clock::now() - w.start).count();
       std::uint32_t k = 0;
-      const bool answered =
-          recv(w.fd, &k, sizeof(k), MSG_WAITALL) == static_cast<ssize_t>(sizeof(k)) && k == w.index;
+      const bool answered = RecvIndex(w.fd, &k) && k == w.index;
       w.task = nullptr;
       if (answered) {
         // The next task first, so the worker does not wait on this one's bookkeeping.

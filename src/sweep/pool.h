@@ -1,6 +1,7 @@
-// The local backend: a pool of isolated worker processes. Each task runs in its own forked
-// process, so a crash or an abort of one is recorded as that task's outcome ("crashed") and
-// the sweep goes on; a divergence is an ordinary outcome recorded by the run itself.
+// The local backend: a pool of isolated worker processes. Tasks run in forked workers, one
+// task at a time each, a worker reused for the next task; a crash or an abort of one takes
+// down only its worker, is recorded as that task's outcome ("crashed") and a new worker goes
+// on with the sweep; a divergence is an ordinary outcome recorded by the run itself.
 #pragma once
 
 #include <cstdio>
