@@ -3,7 +3,8 @@
 // file and JSON pointer, or the argument), and writes nothing that looks like a result.
 // Families: numbers a double cannot hold, text that is not UTF-8, nesting too deep, paths that
 // cannot be opened, broken model files, --set into /variants, messages blamed on the right
-// place, user text that would break the one-line rule, the command line itself.
+// place, user text that would break the one-line rule, the command line itself, limits
+// checked before the first run (memory, disk) and output folders that cannot be written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -92,6 +93,7 @@ struct Case {
   bool names_file = true;                    // the message names the scenario argument
   bool run_too = true;                       // also through `run --out`
   bool has_scenario = true;                  // false: args is the whole command line
+  std::vector<std::string> absent;           // paths ({dir} replaced) that must not exist
   std::function<void(const std::string& dir)> prepare;
 };
 
@@ -115,6 +117,12 @@ std::function<void(const std::string&)> ModelsWith(const std::string& file,
       fs::copy_file(e.path(), dir + "/models/" + e.path().filename().string());
     test::WriteFile(dir + "/models/" + file, content);
   };
+}
+
+// A file, and the folders it needs.
+void WriteMaking(const std::string& path, const std::string& content) {
+  fs::create_directories(fs::path(path).parent_path());
+  test::WriteFile(path, content);
 }
 
 std::string Truncated(const std::string& model, std::size_t bytes) {
@@ -518,6 +526,134 @@ std::vector<Case> Cases() {
            "--set force_N=3: expected /json/pointer=VALUE");
   cli_case("set_bad_pointer", "validate {dir}/case.json --set '/task/~2=3'",
            "--set /task/~2: not a JSON pointer");
+
+  // Limits checked before the first run (README, "Limits"): a series that cannot be held in
+  // memory is refused by validate and run alike, with the estimate; what would not fit on the
+  // output folder's file system is refused by run, before anything is written.
+  const std::string long_fast = "\"duration_s\": 36000, \"tracking_start_s\": 1";
+  const std::string fast_period =
+      R"("control": {"period_s": 0.0001, "controller": {"type": "ahi", "preset": "paper-sim"}},)"
+      R"( "physics": {"timestep_s": 0.0001},)";
+  c.push_back({"limit_series_memory",
+               Replace(Replace(v, "\"duration_s\": 0.2, \"tracking_start_s\": 0.1", long_fast),
+                       R"("control": {"controller": {"type": "ahi", "preset": "paper-sim"}},)",
+                       fast_period),
+               {},
+               "/task/duration_s: run valid: 36000 s at a 0.0001 s control period is 360000000 "
+               "rows x 20 columns of time series, about 57.6 GB in memory and 101 GB of CSV "
+               "text, beyond the limit of"});
+  c.push_back({"limit_series_memory_from_set",
+               v,
+               {"/task/duration_s=36000", "/control/period_s=0.0001", "/physics/timestep_s=0.0001"},
+               "/task/duration_s: run valid: 36000 s at a 0.0001 s control period is 360000000 "
+               "rows x 20 columns"});
+  c.push_back({"limit_series_memory_in_variant",
+               Replace(kVariants, "{\"force_N\": 20}", "{\"force_N\": 20, " + long_fast + "}"),
+               {"/control/period_s=0.0001", "/physics/timestep_s=0.0001"},
+               "vars.json: /task/duration_s: run vars-b: 36000 s at a 0.0001 s control period"});
+  c.back().scenario = "{dir}/vars.json";
+  c.back().prepare = [=](const std::string& d) {
+    test::WriteFile(d + "/vars.json", Replace(kVariants, "{\"force_N\": 20}",
+                                              "{\"force_N\": 20, " + long_fast + "}"));
+  };
+  // 10 h of 1280 x 960 frames at 250 per second: terabytes, on no test machine's disk.
+  const std::string frames_big =
+      "--set /outputs/frames_per_s=250 --set /outputs/frames_width_px=1280 "
+      "--set /outputs/frames_height_px=960 --set /task/duration_s=36000";
+  cli_case("limit_frames_disk", "run {dir}/case.json --frames " + frames_big + " --out {dir}/out",
+           "{dir}/out/valid: not enough free disk space: run valid would write about 2.77 TB "
+           "(timeseries.csv about 2.52 GB, 9000000 frames about 2.76 TB), but the file system "
+           "of {dir} has ");
+  cli_case("limit_frames_disk_from_scenario",
+           "run {dir}/case.json --set /outputs/frames=true " + frames_big + " --out {dir}/out",
+           "9000000 frames about 2.76 TB");
+  cli_case("limit_frames_disk_many_runs",
+           "run {dir}/vars.json --video " + frames_big + " --out {dir}/out",
+           "{dir}/out/vars-a: not enough free disk space: 2 output folders would take about 5.53 "
+           "TB (the largest, run vars-a, 2.77 TB: timeseries.csv about 2.52 GB, 9000000 frames "
+           "about 2.76 TB)");
+  c.back().prepare = [](const std::string& d) { test::WriteFile(d + "/vars.json", kVariants); };
+
+  // Every output folder of the invocation is checked before the first run.
+  cli_case("out_component_is_a_file", "run {dir}/case.json --out {dir}/blocker/res",
+           "{dir}/blocker/res/valid: the output folder of run valid cannot be created: "
+           "{dir}/blocker is a file, not a folder");
+  c.back().prepare = [](const std::string& d) { test::WriteFile(d + "/blocker", "x"); };
+  cli_case("out_run_folder_is_a_file", "run {dir}/case.json --out {dir}/res",
+           "{dir}/res/valid: the output folder of run valid cannot be created: {dir}/res/valid "
+           "is a file, not a folder");
+  c.back().prepare = [](const std::string& d) { WriteMaking(d + "/res/valid", "x"); };
+  cli_case("out_second_run_blocked", "run {dir}/vars.json --out {dir}/res",
+           "{dir}/res/vars-b: the output folder of run vars-b cannot be created: {dir}/res/vars-b "
+           "is a file, not a folder");
+  c.back().prepare = [](const std::string& d) {
+    test::WriteFile(d + "/vars.json", kVariants);
+    WriteMaking(d + "/res/vars-b", "x");
+  };
+  c.back().absent = {"{dir}/res/vars-a"};  // the first run did not run
+  cli_case("out_second_file_blocked", "run {dir}/case.json {dir}/vars.json --out {dir}/res",
+           "{dir}/res/vars-a: the output folder of run vars-a cannot be created: "
+           "{dir}/res/vars-a is a file");
+  c.back().prepare = [](const std::string& d) {
+    test::WriteFile(d + "/vars.json", kVariants);
+    WriteMaking(d + "/res/vars-a", "x");
+  };
+  c.back().absent = {"{dir}/res/valid", "{dir}/res/vars-b"};
+  cli_case("out_parent_not_writable", "run {dir}/case.json --out /sys/forcebench-bad-input",
+           "/sys/forcebench-bad-input/valid: the output folder of run valid cannot be created "
+           "in /sys: ");
+  cli_case("out_name_too_long", "run {dir}/case.json --out {dir}/" + std::string(300, 'o'),
+           "the output folder of run valid cannot be created: ");
+  cli_case("out_symlink_loop", "run {dir}/case.json --out {dir}/loop/res",
+           "{dir}/loop/res/valid: the output folder of run valid cannot be created: "
+           "{dir}/loop/res/valid: Too many levels of symbolic links");
+  c.back().prepare = [](const std::string& d) { Symlink(d + "/loop", d + "/loop"); };
+  cli_case("out_lock_is_a_folder", "run {dir}/case.json --out {dir}/res",
+           "{dir}/res/valid: the output folder of run valid cannot be written: its lock file "
+           "{dir}/res/valid/.forcebench.lock cannot be opened (Is a directory)");
+  c.back().prepare = [](const std::string& d) {
+    fs::create_directories(d + "/res/valid/.forcebench.lock");
+  };
+
+  // The same for a sweep: its folder and every task's, before tasks.jsonl is written.
+  const auto sweep_file = [](const std::string& d, const std::string& set) {
+    test::WriteFile(d + "/sw.json", R"({"schema_version": 1, "name": "sw", "base": [{"file": ")" +
+                                        d + R"(/case.json"}], )" + set +
+                                        R"("axes": [{"pointer": "/seed", "values": [1, 2]}],)"
+                                        R"( "metrics": [{"name": "rmse_N", "pointer": )"
+                                        R"("/force_true/tracking/rmse_N"}],)"
+                                        R"( "objectives": [{"metric": "rmse_N"}]})");
+  };
+  cli_case("sweep_out_component_is_a_file", "sweep {dir}/sw.json --out {dir}/blocker",
+           "{dir}/blocker/sw: the output folder of sweep sw cannot be created: {dir}/blocker is a "
+           "file, not a folder");
+  c.back().prepare = [=](const std::string& d) {
+    sweep_file(d, "");
+    test::WriteFile(d + "/blocker", "x");
+  };
+  cli_case("sweep_task_folder_is_a_file", "sweep {dir}/sw.json --out {dir}/res",
+           "{dir}/res/sw/runs/valid_seed2: the output folder of task valid_seed2 cannot be "
+           "created: {dir}/res/sw/runs/valid_seed2 is a file, not a folder");
+  c.back().prepare = [=](const std::string& d) {
+    sweep_file(d, "");
+    WriteMaking(d + "/res/sw/runs/valid_seed2", "x");
+  };
+  c.back().absent = {"{dir}/res/sw/tasks.jsonl", "{dir}/res/sw/runs/valid_seed1"};
+  cli_case("sweep_parent_not_writable", "sweep {dir}/sw.json --out /sys/forcebench-bad-input",
+           "/sys/forcebench-bad-input/sw: the output folder of sweep sw cannot be created in "
+           "/sys: ");
+  c.back().prepare = [=](const std::string& d) { sweep_file(d, ""); };
+  cli_case("sweep_series_memory", "sweep {dir}/sw.json --out {dir}/res",
+           "{dir}/sw.json: task valid_seed1: /task/duration_s: run valid_seed1: 36000 s at a "
+           "0.0001 s control period is 360000000 rows");
+  c.back().prepare = [=](const std::string& d) {
+    sweep_file(d, R"("set": {"/task/duration_s": 36000, "/control/period_s": 0.0001,)"
+                  R"( "/physics/timestep_s": 0.0001}, )");
+  };
+  c.back().absent = {"{dir}/res"};
+  cli_case("sweep_out_empty", "sweep {dir}/sw.json --out ''",
+           "--out: the output folder name is empty");
+  c.back().prepare = [=](const std::string& d) { sweep_file(d, ""); };
   return c;
 }
 
@@ -559,8 +695,9 @@ TEST_P(BadInputCase, OneLineExitTwoNothingWritten) {
     const test::CliResult r = test::RunCli(args, Expand(c.env, dir));
     SCOPED_TRACE(verb);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos)
-        << "expected: " << c.expect << "\ngot:      " << r.err.substr(0, 3000);
+    const std::string expect = Expand(c.expect, dir);
+    EXPECT_NE(r.err.find(expect), std::string::npos)
+        << "expected: " << expect << "\ngot:      " << r.err.substr(0, 3000);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
     EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << r.err;
     EXPECT_EQ(r.err.rfind("forcebench: error: ", 0), 0u) << r.err;
@@ -569,6 +706,9 @@ TEST_P(BadInputCase, OneLineExitTwoNothingWritten) {
       EXPECT_NE(r.err.find(OneLine(scenario)), std::string::npos) << "names the file: " << r.err;
     }
     EXPECT_FALSE(HasMetrics(out)) << "a bad input wrote a result";
+    EXPECT_FALSE(HasMetrics(dir)) << "a bad input wrote a result";
+    for (const std::string& p : c.absent)
+      EXPECT_FALSE(fs::exists(Expand(p, dir))) << "a bad input wrote " << Expand(p, dir);
     EXPECT_FALSE(fs::exists(out)) << "a bad input created the output folder";
     EXPECT_TRUE(root_had_run || !fs::exists("/valid")) << "--out '' wrote at the root";
   }

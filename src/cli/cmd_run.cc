@@ -9,6 +9,8 @@
 #include "cli/commands.h"
 #include "cli/summary.h"
 #include "core/errors.h"
+#include "core/stop_signal.h"
+#include "record/output_check.h"
 #include "runner/run.h"
 
 namespace fb {
@@ -24,23 +26,18 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// SIGINT / SIGTERM: the first asks the running simulation to stop at the next tick boundary;
-// a second ends the process at once.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnStopSignal(int sig) {
-  if (g_stop.load()) _exit(128 + sig);
-  g_signal = sig;
-  g_stop.store(true);
-}
-
-void InstallStopHandlers() {
-  struct sigaction sa = {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+// Before the first run: every result folder can be created and written, and the file system
+// has room for the estimated series and frames of all of them.
+void CheckOutputs(const RunArgs& a, const std::vector<PreparedRun>& prepared) {
+  std::vector<PlannedOutput> outs;
+  for (const PreparedRun& p : prepared) {
+    const Scenario& s = p.scenario();
+    const bool frames = a.frames || a.video || p.estimate().scenario_frames;
+    outs.push_back({a.out + "/" + s.name, "run " + s.name, p.estimate().DiskBytes(frames),
+                    p.estimate().DiskDetail(frames)});
+  }
+  CheckOutputFolders(outs);
+  CheckFreeSpace(outs);
 }
 
 int DoRun(const RunArgs& a) {
@@ -49,6 +46,9 @@ int DoRun(const RunArgs& a) {
   // Everything is loaded and validated before the first run: bad input writes nothing.
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   std::vector<PreparedRun> prepared = PrepareAll(all);
+  CheckOutputs(a, prepared);
+  // SIGINT / SIGTERM: the first stops the running simulation at the next tick boundary; a
+  // second ends the process at once.
   InstallStopHandlers();
   const bool tty = isatty(fileno(stderr));
   std::vector<SummaryRow> rows;
@@ -59,7 +59,7 @@ int DoRun(const RunArgs& a) {
     opt.out_dir = a.out;
     opt.frames = a.frames;
     opt.video = a.video;
-    opt.stop = &g_stop;
+    opt.stop = &StopRequested();
     if (tty && !a.quiet) {
       opt.progress = [&](Tick k, Tick n) {
         std::fprintf(stderr, "\r[%zu/%zu] %-40s %3d%%", i + 1, all.size(), s.name.c_str(),
@@ -69,14 +69,13 @@ int DoRun(const RunArgs& a) {
     }
     RunResult r = Simulate(prepared[i], opt);
     if (tty && !a.quiet) std::fprintf(stderr, "\r\033[K");
-    if (r.outcome == Outcome::kInterrupted || g_stop.load()) {
+    if (r.outcome == Outcome::kInterrupted || StopRequested().load()) {
       // Nothing of an interrupted run is written: its folder holds no metrics.json from it.
-      const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+      const int sig = StopSignalNumber() != 0 ? StopSignalNumber() : SIGINT;
       std::fprintf(stderr,
                    "forcebench: interrupted by %s during run %s (%s); its results were not "
                    "written, %zu later run(s) skipped\n",
-                   sig == SIGTERM ? "SIGTERM" : "SIGINT", s.name.c_str(), r.reason.c_str(),
-                   all.size() - i - 1);
+                   StopSignalName(), s.name.c_str(), r.reason.c_str(), all.size() - i - 1);
       return 128 + sig;
     }
     WriteResult(s, r, a.out);

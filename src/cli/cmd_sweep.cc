@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,8 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "core/stop_signal.h"
+#include "record/output_check.h"
 #include "sweep/expand.h"
 #include "sweep/pool.h"
 #include "sweep/slurm.h"
@@ -81,7 +84,15 @@ int DoFolder(const SweepArgs& a) {
   if (a.run_task >= 0) {
     const SweepTask t = ReadTask(f, a.run_task);
     if (!a.force && TaskComplete(f, t, BinaryFingerprint())) return kExitOk;
-    return RunTaskHere(f, t);
+    InstallStopHandlers();
+    if (RunTaskHere(f, t, &StopRequested()) == kTaskInterrupted) {
+      std::fprintf(stderr,
+                   "forcebench: interrupted by %s during task %s; nothing of it was written, "
+                   "run it again to complete it\n",
+                   StopSignalName(), t.name.c_str());
+      return 128 + StopSignalNumber();
+    }
+    return kExitOk;
   }
   if (a.record_crash >= 0) {
     const SweepTask t = ReadTask(f, a.record_crash);
@@ -100,6 +111,26 @@ int DoFolder(const SweepArgs& a) {
                    "give its sweep file");
 }
 
+// Before anything is written: the sweep folder and every task's result folder can be created
+// and written, and the file system has room for the tasks that will run.
+void CheckSweepOutputs(const SweepSpec& spec, const SweepFolder& f,
+                       const std::vector<SweepTask>& tasks, const std::vector<RunEstimate>& needs,
+                       bool force) {
+  const std::string owner = "sweep " + spec.name;
+  std::vector<PlannedOutput> outs = {
+      {f.root, owner, 0, ""}, {f.Runs(), owner, 0, ""}, {f.Path("logs"), owner, 0, ""}};
+  std::vector<PlannedOutput> to_run;
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const RunEstimate& e = needs[i];
+    PlannedOutput o{f.TaskDir(tasks[i]), "task " + tasks[i].name, e.DiskBytes(e.scenario_frames),
+                    e.DiskDetail(e.scenario_frames)};
+    outs.push_back(o);
+    if (force || !TaskComplete(f, tasks[i], BinaryFingerprint())) to_run.push_back(o);
+  }
+  CheckOutputFolders(outs);
+  CheckFreeSpace(to_run);
+}
+
 int DoSweep(const SweepArgs& a) {
   if (a.markdown) {
     PrintSweepReference(stdout);
@@ -115,7 +146,7 @@ int DoSweep(const SweepArgs& a) {
 
   const SweepSpec spec = LoadSweepFile(a.target);
   const std::vector<SweepTask> tasks = ExpandSweep(spec, a.max_tasks);
-  PrepareEveryTask(spec, tasks);
+  const std::vector<RunEstimate> needs = PrepareEveryTask(spec, tasks);
   if (a.dry_run) {
     for (const SweepTask& t : tasks)
       std::printf("%5d  %s  %s  %s\n", t.index, t.id.c_str(), t.name.c_str(),
@@ -123,7 +154,9 @@ int DoSweep(const SweepArgs& a) {
     std::printf("%zu tasks, every one validated\n", tasks.size());
     return kExitOk;
   }
+  if (a.out.empty()) throw InputError("--out: the output folder name is empty (default: results)");
   const SweepFolder f{a.out + "/" + spec.name};
+  CheckSweepOutputs(spec, f, tasks, needs, a.force);
   WriteTaskList(f, spec, tasks);
   if (a.no_run) {
     std::printf("%zu tasks: %s\n", tasks.size(), f.Path("tasks.jsonl").c_str());
@@ -147,7 +180,21 @@ int DoSweep(const SweepArgs& a) {
   po.force = a.force;
   po.quiet = a.quiet;
   po.progress = isatty(fileno(stderr)) != 0;
+  // SIGINT / SIGTERM: the running tasks stop at their next tick boundary and write nothing, no
+  // further task starts, no summary is written; a second signal kills the workers and ends
+  // the sweep at once. Running the same command again completes the sweep.
+  InstallStopHandlers(&KillPoolWorkers);
+  po.stop = &StopRequested();
   const PoolReport rep = RunLocalPool(f, tasks, po);
+  if (rep.stopped) {
+    std::fprintf(stderr,
+                 "forcebench: sweep %s interrupted by %s: %d of %d tasks have a result, %d "
+                 "interrupted and %d not started (nothing of them written), no "
+                 "summary; run the same command again to complete it\n",
+                 spec.name.c_str(), StopSignalName(), rep.skipped + rep.ran, rep.total,
+                 rep.interrupted, rep.not_started);
+    return 128 + (StopSignalNumber() != 0 ? StopSignalNumber() : SIGINT);
+  }
   if (!a.quiet)
     std::printf("%d tasks: %d run, %d reused, %d not completed; %.1f s wall at -j %d\n", rep.total,
                 rep.ran, rep.skipped, rep.failed, rep.wall_s, a.jobs);

@@ -1,7 +1,12 @@
+#include <unistd.h>
+
+#include <algorithm>
+
 #include "control/registry.h"
 #include "core/errors.h"
 #include "plant/mujoco_guard.h"
 #include "plant/registry.h"
+#include "record/output_check.h"
 #include "record/outputs.h"
 #include "record/renderer.h"
 #include "runner/prepared.h"
@@ -15,6 +20,57 @@ PreparedRun& PreparedRun::operator=(PreparedRun&&) noexcept = default;
 PreparedRun::~PreparedRun() = default;
 
 const Scenario& PreparedRun::scenario() const { return impl_->scenario; }
+const RunEstimate& PreparedRun::estimate() const { return impl_->estimate; }
+
+double RunEstimate::DiskBytes(bool with_frames) const {
+  return csv_bytes + kSmallFilesBytes + (with_frames ? frames_bytes : 0.0);
+}
+
+std::string RunEstimate::DiskDetail(bool with_frames) const {
+  std::string d = "timeseries.csv about " + ByteText(csv_bytes);
+  if (with_frames && frames > 0)
+    d += ", " + std::to_string(frames) + " frames about " + ByteText(frames_bytes);
+  return d;
+}
+
+double SeriesMemoryLimitBytes() {
+  const double cap = 4.0 * 1024 * 1024 * 1024;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return cap;
+  return std::min(cap, 0.5 * static_cast<double>(pages) * static_cast<double>(page));
+}
+
+namespace {
+
+RunEstimate EstimateRun(const Scenario& s, Tick ticks, std::size_t cols) {
+  RunEstimate e;
+  e.rows = ticks;
+  e.cols = static_cast<long long>(cols);
+  const double values = static_cast<double>(e.rows) * static_cast<double>(e.cols);
+  e.series_bytes = values * sizeof(double);
+  e.csv_bytes = values * kCsvBytesPerValue;
+  const OutputParams& o = s.outputs.As<OutputParams>();
+  e.scenario_frames = o.frames || o.video;
+  e.frames = FramesIn(ticks, o.frames_per_s, s.period_s());
+  e.frames_bytes =
+      static_cast<double>(e.frames) * o.frames_width_px * o.frames_height_px * kPngBytesPerPixel;
+  return e;
+}
+
+// A run whose series cannot be held is refused here, before anything is written.
+void CheckMemory(const Scenario& s, const RunEstimate& e) {
+  const double limit = SeriesMemoryLimitBytes();
+  if (e.MemoryBytes() <= limit) return;
+  throw InputError(s.source + ": /task/duration_s: run " + s.name + ": " +
+                   NumberText(s.task.duration_s) + " s at a " + NumberText(s.period_s()) +
+                   " s control period is " + std::to_string(e.rows) + " rows x " +
+                   std::to_string(e.cols) + " columns of time series, about " +
+                   ByteText(e.series_bytes) + " in memory and " + ByteText(e.csv_bytes) +
+                   " of CSV text, beyond the limit of " + ByteText(limit) +
+                   " for one run (shorten the run or lengthen /control/period_s)");
+}
+
+}  // namespace
 
 PreparedRun Prepare(const Scenario& s) {
   InstallMujocoHandlers();
@@ -36,6 +92,8 @@ PreparedRun Prepare(const Scenario& s) {
   p->controller = FindController(s.controller.type)->make(s.controller.config, T);
   p->sensor = std::make_unique<SensorModel>(s.sensor.As<SensorParams>(), T, s.seed);
   p->reference = TaskReferenceFrom(s.task);
+  p->estimate = EstimateRun(s, p->ticks, SeriesColumns(*p->controller, *p->plant).size());
+  CheckMemory(s, p->estimate);
   p->warnings = TakeMujocoWarnings();
   return PreparedRun(std::move(p));
 }

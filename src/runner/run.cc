@@ -71,6 +71,13 @@ std::unique_ptr<FrameRecorder> MakeFrameRecorder(const Scenario& s, const Plant&
 
 }  // namespace
 
+std::vector<std::string> SeriesColumns(const Controller& c, const Plant& p) {
+  std::vector<std::string> cols = BaseColumns();
+  cols.insert(cols.end(), c.TelemetryNames().begin(), c.TelemetryNames().end());
+  cols.insert(cols.end(), p.ExtraNames().begin(), p.ExtraNames().end());
+  return cols;
+}
+
 RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   PreparedRunImpl& p = *prepared.impl_;
   if (p.simulated) throw std::logic_error("a PreparedRun is simulated at most once");
@@ -88,11 +95,9 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   // Configure: everything is allocated here, before the loop.
   const double T = s.period_s();
   const Tick ticks = p.ticks;
-  std::vector<std::string> cols = BaseColumns();
+  const std::vector<std::string> cols = SeriesColumns(ctrl, plant);
   const std::vector<std::string>& tel_names = ctrl.TelemetryNames();
   const std::vector<std::string>& extra_names = plant.ExtraNames();
-  cols.insert(cols.end(), tel_names.begin(), tel_names.end());
-  cols.insert(cols.end(), extra_names.begin(), extra_names.end());
   r.series = Series(cols, static_cast<std::size_t>(ticks));
   std::vector<double> row(cols.size(), 0.0);
   std::unique_ptr<ResultFolder> folder;

@@ -35,6 +35,35 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
+// What a run needs, estimated by Prepare before anything runs (SPEC §9). The series is kept in
+// memory whole (the metrics read it after the run) and written as one CSV text, so its peak is
+// both at once.
+struct RunEstimate {
+  long long rows = 0;            // one per control tick
+  long long cols = 0;            // base columns, controller telemetry, plant extras
+  double series_bytes = 0.0;     // rows x cols x 8
+  double csv_bytes = 0.0;        // timeseries.csv (kCsvBytesPerValue a value)
+  bool scenario_frames = false;  // the scenario's /outputs asks for frames (or a video)
+  long long frames = 0;          // PNG frames, when the run renders them
+  double frames_bytes = 0.0;     // frames x width x height x kPngBytesPerPixel
+  double MemoryBytes() const { return series_bytes + csv_bytes; }
+  // What the result folder will hold: the series, the small files and, with frames, the PNGs.
+  double DiskBytes(bool with_frames) const;
+  // "timeseries.csv about 1.2 GB, 900 frames about 250 MB"
+  std::string DiskDetail(bool with_frames) const;
+};
+
+// Estimates, from this project's runs (README, "Limits"): a CSV value with its separator takes
+// 8.7-11.1 bytes (14 leaves room); a 640 x 480 PNG frame 0.14-0.22 byte a pixel.
+constexpr double kCsvBytesPerValue = 14.0;
+constexpr double kPngBytesPerPixel = 0.25;
+// Bytes besides the series: metrics.json, model.xml, scenario.resolved.json, run.log.
+constexpr double kSmallFilesBytes = 1.0e6;
+
+// The most one run's series may take in memory, the values and their CSV text together: 4 GiB,
+// or half the machine's physical memory when that is less. Prepare refuses a run beyond it.
+double SeriesMemoryLimitBytes();
+
 // Statistics of one telemetry column over the metric windows.
 struct TelemetryStats {
   std::string name;  // column name, e.g. "sigma"
@@ -82,6 +111,7 @@ class PreparedRun {
   ~PreparedRun();
 
   const Scenario& scenario() const;
+  const RunEstimate& estimate() const;
 
  private:
   friend PreparedRun Prepare(const Scenario& s);
@@ -91,7 +121,8 @@ class PreparedRun {
 };
 
 // Builds everything the run needs. Throws InputError (naming the scenario file and the JSON
-// pointer) when the scenario cannot run: a missing model, an unreachable path, bad frames.
+// pointer) when the scenario cannot run: a missing model, an unreachable path, bad frames, a
+// series beyond SeriesMemoryLimitBytes() (the message gives the estimate).
 PreparedRun Prepare(const Scenario& s);
 
 // Runs the lock-step loop once. A run that diverges, is interrupted or produces a non-finite

@@ -249,14 +249,20 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
   return tasks;
 }
 
-void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks) {
+std::vector<RunEstimate> PrepareEveryTask(const SweepSpec& spec,
+                                          const std::vector<SweepTask>& tasks) {
+  std::vector<RunEstimate> out;
+  out.reserve(tasks.size());
   for (const SweepTask& t : tasks) {
     try {
-      (void)Prepare(LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0));
+      out.push_back(
+          Prepare(LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0))
+              .estimate());
     } catch (const InputError& e) {
       throw InputError(spec.source + ": " + e.what());
     }
   }
+  return out;
 }
 
 }  // namespace fb

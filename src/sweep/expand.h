@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/run.h"
 #include "scenario/scenario.h"
 #include "sweep/sweep_file.h"
 
@@ -31,7 +32,9 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks = kDefau
 
 // Builds every task's plant once (Prepare: model files, the arm's reach, frame settings), so
 // a task that cannot run is refused before the first one runs. Throws InputError naming it.
-void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks);
+// Returns what each task needs (in task order), for the checks of the output folders.
+std::vector<RunEstimate> PrepareEveryTask(const SweepSpec& spec,
+                                          const std::vector<SweepTask>& tasks);
 
 // Task ids are FNV-1a 64 of this text.
 std::string TaskIdOf(const nlohmann::ordered_json& resolved_scenario);

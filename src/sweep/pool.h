@@ -3,6 +3,7 @@
 // the sweep goes on; a divergence is an ordinary outcome recorded by the run itself.
 #pragma once
 
+#include <atomic>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,13 +17,20 @@ struct PoolOptions {
   bool force = false;     // rerun tasks whose complete result matches
   bool progress = false;  // a progress bar on stderr (a terminal); else plain lines
   bool quiet = false;     // neither
+  // When set and it becomes true (core/stop_signal.h), no further task starts, each running
+  // worker is asked to stop (SIGUSR1: at its next tick boundary, writing nothing of the task)
+  // and the pool returns once all have ended. The workers install the stop handlers themselves.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct PoolReport {
   int total = 0;
   int skipped = 0;  // complete results reused
   int ran = 0;
-  int failed = 0;  // ran, and the outcome was not "completed"
+  int failed = 0;        // ran, and the outcome was not "completed"
+  bool stopped = false;  // opt.stop ended the pool early
+  int interrupted = 0;   // stopped while running: nothing of the task written
+  int not_started = 0;   // left when the pool stopped
   double wall_s = 0.0;
 };
 
@@ -30,6 +38,9 @@ struct PoolReport {
 // Appends one line per finished task to <sweep>/sweep.log.
 PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& tasks,
                         const PoolOptions& opt);
+
+// SIGKILL to every worker the running pool has; async-signal-safe (a second signal's hook).
+void KillPoolWorkers();
 
 // The outcome a task's folder records: metrics.json's /outcome/status, failure.json's
 // outcome, or "missing".

@@ -142,7 +142,7 @@ void RecordTaskFailure(const SweepFolder& f, const SweepTask& t, const std::stri
   folder.Write("failure.json", j.dump(2) + "\n");
 }
 
-int RunTaskHere(const SweepFolder& f, const SweepTask& t) {
+int RunTaskHere(const SweepFolder& f, const SweepTask& t, const std::atomic<bool>* stop) {
   namespace fs = std::filesystem;
   {
     // Holds the folder's lock only while marking it: WriteResult takes it again.
@@ -161,7 +161,9 @@ int RunTaskHere(const SweepFolder& f, const SweepTask& t) {
     MaybeInjectFault(t.name);
     RunOptions opt;
     opt.out_dir = f.Runs();
+    opt.stop = stop;
     RunResult r = Simulate(p, opt);
+    if (r.outcome == Outcome::kInterrupted) return kTaskInterrupted;
     WriteResult(s.at(0), r, f.Runs());
   } catch (const InputError& e) {
     RecordTaskFailure(f, t, "error", e.what());

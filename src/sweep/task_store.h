@@ -7,6 +7,7 @@
 // A task is complete when its metrics.json exists and task.json names its id and binary.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,15 @@ const std::string& BinaryFingerprint();
 
 bool TaskComplete(const SweepFolder& f, const SweepTask& t, const std::string& binary);
 
+// RunTaskHere's return when stop interrupted the task: nothing of it was written but task.json
+// (and frames so far), so the task is not complete and a rerun of the sweep runs it again.
+constexpr int kTaskInterrupted = 130;
+
 // Runs one task in this process: result folder, task.json, simulation, metrics.json last.
 // A scenario that cannot be prepared is recorded as outcome "error" (failure.json). Returns
-// 0 when a result or a failure record was written.
-int RunTaskHere(const SweepFolder& f, const SweepTask& t);
+// 0 when a result or a failure record was written, kTaskInterrupted when stop became true
+// before the simulation ended.
+int RunTaskHere(const SweepFolder& f, const SweepTask& t, const std::atomic<bool>* stop = nullptr);
 
 // Records a task that produced no result (outcome "crashed" or "error") in failure.json.
 void RecordTaskFailure(const SweepFolder& f, const SweepTask& t, const std::string& outcome,
