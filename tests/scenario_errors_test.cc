@@ -138,7 +138,13 @@ TEST(BadInput, UnwritableOutputFolder) {
   // A regular file where a folder is needed: even root cannot create a folder inside it.
   const auto r = test::RunCli("run '" + path + "' --out '" + dir + "/a-file/results'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot create the output folder"), std::string::npos) << r.err;
+  // Found before the run, naming the folder, the run and the component in the way.
+  EXPECT_NE(r.err.find(dir +
+                       "/a-file/results/valid: the output folder of run valid cannot be "
+                       "created: " +
+                       dir + "/a-file is a file, not a folder"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(BadInput, MissingModelFile) {
