@@ -106,6 +106,10 @@ endif()
 add_library(fb_library INTERFACE)
 target_link_libraries(fb_library INTERFACE fb_runner fb_gate fb_sweep)
 set_target_properties(fb_library PROPERTIES EXPORT_NAME forcebench)
+if(FB_SANITIZE)
+  # A program built against a sanitized package links the sanitizer runtimes too.
+  target_link_options(fb_library INTERFACE -fsanitize=address,undefined)
+endif()
 add_library(forcebench::forcebench ALIAS fb_library)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
