@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "control/registry.h"
@@ -258,26 +259,46 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
   return tasks;
 }
 
-void PrepareEveryTask(const SweepSpec& spec, const std::vector<SweepTask>& tasks) {
+std::vector<RunEstimate> PrepareEveryTask(const SweepSpec& spec,
+                                          const std::vector<SweepTask>& tasks) {
   // Only the controller depends on /control/controller: tasks whose scenarios agree on the
   // rest (a sweep over controller gains) would build the same plant, sensor and reference
   // from the same values, so those are built (and checked) once; the controller is made for
-  // every task.
-  std::set<std::string> built;
+  // every task, and its telemetry columns give the task's own estimate.
+  struct Built {
+    RunEstimate estimate;
+    std::size_t telemetry = 0;
+  };
+  std::map<std::string, Built> built;
+  std::vector<RunEstimate> out;
+  out.reserve(tasks.size());
   for (const SweepTask& t : tasks) {
     try {
       const Scenario s = LoadScenarioJson(json::parse(t.scenario.dump()), "task " + t.name).at(0);
       ordered_json rest = t.scenario;
       rest.erase("name");
       rest["control"].erase("controller");
-      if (built.insert(rest.dump()).second)
-        (void)Prepare(s);
-      else
-        (void)FindController(s.controller.type)->make(s.controller.config, s.period_s());
+      const std::size_t telemetry = FindController(s.controller.type)
+                                        ->make(s.controller.config, s.period_s())
+                                        ->TelemetryNames()
+                                        .size();
+      const auto it = built.find(rest.dump());
+      if (it == built.end()) {
+        const RunEstimate e = Prepare(s).estimate();
+        built.emplace(rest.dump(), Built{e, telemetry});
+        out.push_back(e);
+      } else {
+        const RunEstimate& e = it->second.estimate;
+        const std::size_t cols =
+            static_cast<std::size_t>(e.cols) - it->second.telemetry + telemetry;
+        out.push_back(EstimateRun(s, e.rows, cols));
+        CheckRunMemory(s, out.back());
+      }
     } catch (const InputError& e) {
       throw InputError(spec.source + ": " + e.what());
     }
   }
+  return out;
 }
 
 }  // namespace fb

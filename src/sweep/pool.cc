@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <malloc.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,9 +15,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <memory>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/stop_signal.h"
 
 namespace fb {
 namespace {
@@ -67,14 +71,62 @@ bool SendIndex(int fd, std::uint32_t k) {
   }
 }
 
+// The running workers' pids, for KillPoolWorkers (read from a signal handler).
+std::atomic<std::atomic<pid_t>*> g_slots{nullptr};
+std::atomic<int> g_slot_count{0};
+
+// Publishes a table of `n` worker pids while it lives.
+class WorkerPids {
+ public:
+  explicit WorkerPids(int n) : slots_(new std::atomic<pid_t>[static_cast<size_t>(n)]), n_(n) {
+    for (int i = 0; i < n; ++i) slots_[i].store(0);
+    g_slots.store(slots_.get());
+    g_slot_count.store(n);
+  }
+  ~WorkerPids() {
+    g_slot_count.store(0);
+    g_slots.store(nullptr);
+  }
+  WorkerPids(const WorkerPids&) = delete;
+  WorkerPids& operator=(const WorkerPids&) = delete;
+  void Add(pid_t pid) {
+    for (int i = 0; i < n_; ++i)
+      if (slots_[i].load() == 0) {
+        slots_[i].store(pid);
+        return;
+      }
+  }
+  void Remove(pid_t pid) {
+    for (int i = 0; i < n_; ++i)
+      if (slots_[i].load() == pid) slots_[i].store(0);
+  }
+
+ private:
+  std::unique_ptr<std::atomic<pid_t>[]> slots_;
+  int n_;
+};
+
+// The signals a worker handles itself; blocked around fork so none is lost between the fork
+// and the worker's own handlers.
+sigset_t StopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaddset(&set, sig);
+  return set;
+}
+
 // A worker: a forked process that runs the tasks the pool sends it (their indices into the
 // list to run, on the socket `fd`), one at a time, and answers each index once the task's
 // result or failure record is written. Reusing the process across tasks spares every task a
 // fork, the faults of a fresh heap and an exit. A task that crashes or aborts takes only its
 // worker down, and the pool records it and starts another. Output goes to logs/<task>.log;
 // the worker leaves without running the parent's atexit handlers or flushing its buffers
-// twice.
-[[noreturn]] void Worker(const SweepFolder& f, const std::vector<const SweepTask*>& todo, int fd) {
+// twice. With stoppable, SIGINT/SIGTERM/SIGUSR1 stop its task at a tick boundary and the
+// worker exits 128 + signal having written nothing of it.
+[[noreturn]] void Worker(const SweepFolder& f, const std::vector<const SweepTask*>& todo, int fd,
+                         bool stoppable, const sigset_t& old_mask) {
+  if (stoppable) InstallStopHandlers();  // its own flag, and no hook of the parent's
+  pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   std::uint32_t k = 0;
   while (RecvIndex(fd, &k)) {
     const SweepTask& t = *todo.at(k);
@@ -87,7 +139,8 @@ bool SendIndex(int fd, std::uint32_t k) {
     }
     int rc = 3;
     try {
-      rc = RunTaskHere(f, t);
+      rc = RunTaskHere(f, t, stoppable ? &StopRequested() : nullptr);
+      if (rc == kTaskInterrupted) rc = 128 + StopSignalNumber();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "forcebench: task %s: %s\n", t.name.c_str(), e.what());
     }
@@ -109,18 +162,27 @@ struct WorkerSlot {
 // Forks a worker. The child closes the pool's ends of the other workers' sockets, so that a
 // worker's death is seen as the end of its own socket.
 WorkerSlot StartWorker(const SweepFolder& f, const std::vector<const SweepTask*>& todo,
-                       const std::vector<WorkerSlot>& others) {
+                       const std::vector<WorkerSlot>& others, bool stoppable, WorkerPids* pids) {
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
     throw InputError(std::string("cannot start a worker: ") + strerror(errno));
   std::fflush(nullptr);  // nothing buffered may be written twice by a child
+  const sigset_t stop_signals = StopSignals();
+  sigset_t old_mask;
+  pthread_sigmask(SIG_BLOCK, &stop_signals, &old_mask);
   const pid_t pid = fork();
-  if (pid < 0) throw InputError(std::string("cannot start a worker: ") + strerror(errno));
+  if (pid < 0) {
+    const int err = errno;
+    pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
+    throw InputError(std::string("cannot start a worker: ") + strerror(err));
+  }
   if (pid == 0) {
     close(sv[0]);
     for (const WorkerSlot& w : others) close(w.fd);
-    Worker(f, todo, sv[1]);
+    Worker(f, todo, sv[1], stoppable, old_mask);
   }
+  pids->Add(pid);
+  pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   close(sv[1]);
   WorkerSlot w;
   w.pid = pid;
@@ -129,14 +191,25 @@ WorkerSlot StartWorker(const SweepFolder& f, const std::vector<const SweepTask*>
 }
 
 // The wait status of a worker that has ended.
-int Reap(pid_t pid) {
+int Reap(pid_t pid, WorkerPids* pids) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw InputError(std::string("waiting for workers: ") + strerror(errno));
+  pids->Remove(pid);
   return status;
 }
 
 }  // namespace
+
+void KillPoolWorkers() {
+  std::atomic<pid_t>* slots = g_slots.load();
+  const int n = g_slot_count.load();
+  if (slots == nullptr) return;
+  for (int i = 0; i < n; ++i) {
+    const pid_t pid = slots[i].load();
+    if (pid > 0) kill(pid, SIGKILL);
+  }
+}
 
 std::string TaskOutcome(const SweepFolder& f, const SweepTask& t) {
   const std::string dir = f.TaskDir(t);
@@ -184,6 +257,8 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
   int done = 0;
   // Freed heap the workers would otherwise copy page by page on first write (copy-on-write).
   malloc_trim(0);
+  WorkerPids pids(opt.jobs);
+  const bool stoppable = opt.stop != nullptr;
   // Hands the next task to an idle worker (starting one when there are fewer than -j);
   // false when the worker turned out to be gone (it is reaped and dropped).
   auto assign = [&](WorkerSlot& w) {
@@ -225,9 +300,24 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
     }
   };
   for (;;) {
+    if (!rep.stopped && opt.stop && opt.stop->load()) {
+      // Stop: no further task starts; the running ones end at their next tick boundary.
+      rep.stopped = true;
+      rep.not_started = static_cast<int>(todo.size() - next);
+      int asked = 0;
+      for (const WorkerSlot& w : workers)
+        if (w.task != nullptr) {
+          kill(w.pid, SIGUSR1);
+          ++asked;
+        }
+      next = todo.size();
+      std::fprintf(log, "%s stop requested: %d running tasks asked to stop, %d not started\n",
+                   Stamp().c_str(), asked, rep.not_started);
+      std::fflush(log);
+    }
     for (WorkerSlot& w : workers)
       if (w.task == nullptr && next < todo.size() && !assign(w)) {
-        Reap(w.pid);
+        Reap(w.pid, &pids);
         close(w.fd);
         w.pid = -1;
       }
@@ -235,7 +325,7 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
                                  [](const WorkerSlot& w) { return w.pid < 0; }),
                   workers.end());
     while (next < todo.size() && static_cast<int>(workers.size()) < opt.jobs) {
-      workers.push_back(StartWorker(f, todo, workers));
+      workers.push_back(StartWorker(f, todo, workers, stoppable, &pids));
       if (!assign(workers.back()))
         throw InputError("cannot start a worker: it ended before its first task");
     }
@@ -243,7 +333,9 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
     for (const WorkerSlot& w : workers)
       if (w.task != nullptr) busy.push_back({w.fd, POLLIN, 0});
     if (busy.empty()) break;
-    if (poll(busy.data(), busy.size(), -1) < 0) {
+    // A timeout, so that a stop request is seen within a moment however long a task is.
+    const int ready = poll(busy.data(), busy.size(), stoppable ? 50 : -1);
+    if (ready < 0) {
       if (errno == EINTR) continue;
       throw InputError(std::string("waiting for workers: ") + strerror(errno));
     }
@@ -259,18 +351,26 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
       if (answered) {
         // The next task first, so the worker does not wait on this one's bookkeeping.
         if (next < todo.size() && !assign(w)) {
-          Reap(w.pid);
+          Reap(w.pid, &pids);
           close(w.fd);
           w.pid = -1;
         }
         finish(t, task_s, false, 0);
       } else {
-        // The worker died with the task: its wait status is the task's outcome.
-        const int status = Reap(w.pid);
+        // The worker died with the task: its wait status is the task's outcome, unless the
+        // pool is stopping, when nothing of the task was written and a rerun runs it again.
+        const int status = Reap(w.pid, &pids);
         close(w.fd);
         w.pid = -1;
-        finish(t, task_s, !(WIFEXITED(status) && WEXITSTATUS(status) == 0),
-               WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : status);
+        const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (rep.stopped && !clean) {
+          ++rep.interrupted;
+          std::fprintf(log, "%s task %d %s %s: interrupted (%.2f s)\n", Stamp().c_str(), t.index,
+                       t.id.c_str(), t.name.c_str(), task_s);
+          std::fflush(log);
+        } else {
+          finish(t, task_s, !clean, clean ? 0 : status);
+        }
       }
     }
     workers.erase(std::remove_if(workers.begin(), workers.end(),
@@ -278,11 +378,11 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
                   workers.end());
   }
   for (WorkerSlot& w : workers) close(w.fd);  // no more tasks: every worker leaves
-  for (WorkerSlot& w : workers) Reap(w.pid);
+  for (WorkerSlot& w : workers) Reap(w.pid, &pids);
   if (opt.progress && !opt.quiet) std::fprintf(stderr, "\r\033[K");
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::fprintf(log, "%s end: ran %d, %d not completed, %.1f s wall\n", Stamp().c_str(), rep.ran,
-               rep.failed, rep.wall_s);
+  std::fprintf(log, "%s %s: ran %d, %d not completed, %.1f s wall\n", Stamp().c_str(),
+               rep.stopped ? "stopped" : "end", rep.ran, rep.failed, rep.wall_s);
   std::fclose(log);
   return rep;
 }
