@@ -363,7 +363,9 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
         close(w.fd);
         w.pid = -1;
         const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-        if (rep.stopped && !clean) {
+        // A terminal's Ctrl-C reaches the workers too, maybe before the loop has seen it.
+        const bool stopping = rep.stopped || (opt.stop && opt.stop->load());
+        if (stopping && !clean) {
           ++rep.interrupted;
           std::fprintf(log, "%s task %d %s %s: interrupted (%.2f s)\n", Stamp().c_str(), t.index,
                        t.id.c_str(), t.name.c_str(), task_s);
