@@ -58,8 +58,8 @@ void RenderRunKeyFrames(const Scenario& s, const std::string& controller_label, 
   const ForceTrace trace{r->series.Column("t_s"), r->series.Column("f_true_N"),
                          r->series.Column("f_d_N")};
   SheetCaption cap;
-  cap.title = s.name + "  -  " + fs.controller;
-  cap.rows = {{"run", s.name},
+  cap.title = s.name;  // the controller is in the caption's rows
+  cap.rows = {{"controller", controller_label},
               {"outcome", OutcomeName(r->outcome)},
               {"overshoot", Percent(r->force_true.contact.overshoot_pct)},
               {"peak force", Newtons(r->force_true.contact.peak_force_N)},

@@ -87,15 +87,15 @@ std::unique_ptr<mjvFigure> StripFigure(const ForceTrace& tr, const std::vector<K
                                        const std::string& title) {
   auto fig = std::make_unique<mjvFigure>();
   mjv_defaultFigure(fig.get());
-  fig->flg_legend = 1;
+  // No legend: it would hide the end of the trace; the title says which line is which and
+  // the tiles' bands name the markers in their colours.
+  fig->flg_legend = 0;
   fig->flg_extend = 0;
   fig->gridsize[0] = 11;
   for (int c = 0; c < 3; ++c) fig->figurergba[c] = kSheetRgb[c];
   fig->figurergba[3] = 1.0f;
-  // An opaque legend: the trace under it stays out of the way of the names.
-  for (int c = 0; c < 3; ++c) fig->legendrgba[c] = kSheetRgb[c];
-  fig->legendrgba[3] = 0.9f;
-  std::snprintf(fig->title, sizeof(fig->title), "%s", title.c_str());
+  std::snprintf(fig->title, sizeof(fig->title), "%s  -  white: true force, grey: desired",
+                title.c_str());
   std::snprintf(fig->xlabel, sizeof(fig->xlabel), "time (s)");
   std::snprintf(fig->xformat, sizeof(fig->xformat), "%%.1f");
   // A y axis of round numbers: 4 intervals of 1, 2, 2.5 or 5 x 10^k newtons from 0 (or
