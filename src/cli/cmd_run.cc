@@ -45,13 +45,14 @@ void CheckOutputs(const RunArgs& a, const std::vector<PreparedRun>& prepared) {
 int DoRun(const RunArgs& a) {
   // An empty --out would put the run folders at the file-system root.
   if (a.out.empty()) throw InputError("--out: the output folder name is empty (default: results)");
+  // SIGINT / SIGTERM: the first stops the running simulation at the next tick boundary (one
+  // that comes while the runs are prepared stops the first run before its first tick); a
+  // second ends the process at once.
+  InstallStopHandlers();
   // Everything is loaded and validated before the first run: bad input writes nothing.
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   std::vector<PreparedRun> prepared = PrepareAll(all);
   CheckOutputs(a, prepared);
-  // SIGINT / SIGTERM: the first stops the running simulation at the next tick boundary; a
-  // second ends the process at once.
-  InstallStopHandlers();
   // A build without rendering says so once, not once a run.
   if (!RenderingAvailable() && !a.no_key_frames && !a.quiet)
     std::fprintf(stderr,
