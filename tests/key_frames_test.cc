@@ -281,13 +281,8 @@ TEST_F(KeyFramesTest, ASavedStateRendersAsTheLiveOneAndShowsToolAndWorkpiece) {
   const mjModel* m = plant->model();
   const mjData* d = plant->data();
   auto look = [&](const char* geom, double u) {
-    const int id = mj_name2id(m, mjOBJ_GEOM, geom);
-    EXPECT_GE(id, 0) << geom;
-    double p[3];
-    for (int k = 0; k < 3; ++k)
-      p[k] = d->geom_xpos[3 * id + k] + u * m->geom_size[3 * id] * d->geom_xmat[9 * id + 3 * k];
     double col = -1, row = -1;
-    EXPECT_TRUE(rec.Project(d, p, &col, &row)) << geom;
+    test::GeomPixel(rec, m, d, geom, u, &col, &row);
     return MeanColour(key.rgb, 640, static_cast<int>(col), static_cast<int>(row), 2);
   };
   const std::vector<double> plate = look("plate_seg0", 0.6), flange = look("flange", 0.0);

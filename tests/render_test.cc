@@ -127,13 +127,8 @@ TEST_F(RenderTest, FramesShowTheToolAndTheWorkpiece) {
   const std::vector<double> bg = MeanColour(rgb, 640, 630, 10, 3);  // top-right corner: sky
   // A point inside geom at fraction u of its half-size along x from its centre.
   auto look = [&](const char* geom, double u) {
-    const int id = mj_name2id(m, mjOBJ_GEOM, geom);
-    EXPECT_GE(id, 0) << geom;
-    double p[3];
-    for (int k = 0; k < 3; ++k)
-      p[k] = d->geom_xpos[3 * id + k] + u * m->geom_size[3 * id] * d->geom_xmat[9 * id + 3 * k];
     double col = -1, row = -1;
-    EXPECT_TRUE(rec.Project(d, p, &col, &row)) << geom;
+    test::GeomPixel(rec, m, d, geom, u, &col, &row);
     EXPECT_GT(col, 40);
     EXPECT_LT(col, 600);
     EXPECT_GT(row, 40);

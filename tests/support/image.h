@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 #include <lodepng.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include "record/renderer.h"
 
 namespace fb::test {
 
@@ -60,6 +63,21 @@ inline double StdDev(const std::vector<unsigned char>& v) {
   mean /= static_cast<double>(v.size());
   for (unsigned char x : v) sq += (x - mean) * (x - mean);
   return std::sqrt(sq / static_cast<double>(v.size()));
+}
+
+// Pixel (column, row from the top) in rec's frame of the point inside geom at fraction u of its
+// half-size along its x axis, at state d; the test fails when the geom is missing or the point
+// is behind the camera.
+inline void GeomPixel(const FrameRecorder& rec, const mjModel* m, const mjData* d, const char* geom,
+                      double u, double* col, double* row) {
+  const int id = mj_name2id(m, mjOBJ_GEOM, geom);
+  EXPECT_GE(id, 0) << geom;
+  double p[3];
+  for (int k = 0; k < 3; ++k)
+    p[k] = d->geom_xpos[3 * id + k] + u * m->geom_size[3 * id] * d->geom_xmat[9 * id + 3 * k];
+  *col = -1;
+  *row = -1;
+  EXPECT_TRUE(rec.Project(d, p, col, row)) << geom;
 }
 
 }  // namespace fb::test

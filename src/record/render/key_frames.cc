@@ -207,7 +207,8 @@ KeyFrames RenderKeyFrames(const mjModel* m, const std::string& model_name, const
         std::async(std::launch::async, [top_down, w, h] { return Png(*top_down, w, h); }));
 
     // The tile and its band (moment, time, force at full size, so it stays legible).
-    const int col = static_cast<int>(i) % kCols, row = static_cast<int>(i) / kCols;
+    const int cell = static_cast<int>(out.frames.size()) - 1;  // this frame's place
+    const int col = cell % kCols, row = cell / kCols;
     const int x0 = kGap + col * (tile_w + kGap), y0 = kGap + row * (cell_h + kGap);
     render::DownscaleInto(bottom_up.data(), w, h, factor, sheet.data(), sheet_w, x0, y0);
     std::snprintf(labels, sizeof(labels), "%s", KeyMomentLabel(src.moment));
