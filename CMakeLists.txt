@@ -100,6 +100,8 @@ fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metr
 fb_module(sweep DEPS fb_core fb_scenario fb_runner)
 target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                            FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+target_compile_definitions(fb_scenario PRIVATE FB_PRESETS_DIR="${CMAKE_SOURCE_DIR}/scenarios/presets"
+                                              FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
 if(FB_HAVE_RENDER)
   file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/record/render/*.cc)
@@ -138,6 +140,7 @@ install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
 install(FILES ${CMAKE_BINARY_DIR}/generated/core/build_info.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench/core)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/models)
+install(DIRECTORY scenarios/presets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/presets)
 install(EXPORT forcebenchTargets NAMESPACE forcebench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
 include(CMakePackageConfigHelpers)

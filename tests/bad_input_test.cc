@@ -659,6 +659,125 @@ std::vector<Case> Cases() {
   cli_case("sweep_out_empty", "sweep {dir}/sw.json --out ''",
            "--out: the output folder name is empty");
   c.back().prepare = [=](const std::string& d) { sweep_file(d, ""); };
+
+  // Preset files (scenario/preset_file.h), named by path from the scenario or found by name in
+  // a --presets folder: checked as strictly as scenarios, the message names the preset file.
+  const std::string kPreset =
+      R"({"name": "mine", "controller": "dahi", "mode": "exp", "derivation": "by hand",)"
+      R"( "values": {"alpha_per_N": 0.3, "sigma_max": 0.04}})";
+  const std::string by_path = Replace(kDahi, "\"paper-sim\"", "\"p.json\"");
+  const auto preset_case = [&](std::string name, std::string preset, std::string expect) {
+    Case a{std::move(name), by_path, {}, "{dir}/p.json: " + std::move(expect)};
+    a.names_file = false;
+    a.prepare = [preset](const std::string& d) { test::WriteFile(d + "/p.json", preset); };
+    c.push_back(a);
+  };
+  preset_case("preset_unknown_key", Replace(kPreset, "\"values\"", "\"valeus\": 1, \"values\""),
+              "/valeus: unknown key; allowed keys here: name, controller, mode, derivation, "
+              "values, scaling");
+  preset_case("preset_unknown_parameter", Replace(kPreset, "alpha_per_N", "alpha"),
+              "/values/alpha: not a parameter of controller \"dahi\"");
+  preset_case("preset_wrong_type", Replace(kPreset, "0.3", "\"0.3\""),
+              "/values/alpha_per_N: expected a number, got the string \"0.3\"");
+  preset_case("preset_out_of_range", Replace(kPreset, "0.04", "1.5"),
+              "/values/sigma_max: 1.5 is out of range; allowed [0, 1]");
+  preset_case("preset_negative", Replace(kPreset, "0.3", "-0.3"),
+              "/values/alpha_per_N: -0.3 is out of range; allowed [0, inf)");
+  preset_case("preset_unknown_controller", Replace(kPreset, "\"dahi\"", "\"dahj\""),
+              "/controller: unknown controller \"dahj\"; registered: hi, ahi, dahi");
+  preset_case("preset_unknown_mode", Replace(kPreset, "\"exp\"", "\"expo\""),
+              "/mode: \"expo\" is not allowed; expected one of: recip, exp");
+  preset_case("preset_mode_in_values",
+              Replace(kPreset, "\"sigma_max\"", "\"mode\": \"exp\", \"sigma_max\""),
+              "/values/mode: the mode is the file's own \"mode\" key");
+  preset_case("preset_missing_derivation", Replace(kPreset, "\"derivation\": \"by hand\",", ""),
+              "/derivation: missing; every preset file has a derivation");
+  preset_case("preset_name_is_a_path", Replace(kPreset, "\"mine\"", "\"mine.json\""),
+              "/name: \"mine.json\" is not a valid preset name");
+  preset_case("preset_not_an_object", "[1, 2]", ": expected a preset object, got an array");
+  preset_case("preset_duplicate_key", Replace(kPreset, "\"sigma_max\"", "\"U\": 1, \"U\""),
+              "/values/U: duplicate key");
+  preset_case("preset_scaling_unknown_rule",
+              Replace(kPreset, "}}",
+                      R"(}, "scaling": {"force_N": 30, "period_s": 0.004,)"
+                      R"( "rules": {"alpha_per_N": "f_d"}}})"),
+              "/scaling/rules/alpha_per_N: got the string \"f_d\"; expected one of: 1/f_d, eq43, "
+              "1/sigma_max");
+  preset_case("preset_scaling_without_value",
+              Replace(kPreset, "}}",
+                      R"(}, "scaling": {"force_N": 30, "period_s": 0.004,)"
+                      R"( "rules": {"beta_s_per_N": "1/f_d"}}})"),
+              "/scaling/rules/beta_s_per_N: a scaled parameter needs its value at the reference "
+              "point in /values");
+  preset_case("preset_scaling_no_force",
+              Replace(kPreset, "}}",
+                      R"(}, "scaling": {"period_s": 0.004,)"
+                      R"( "rules": {"alpha_per_N": "1/f_d"}}})"),
+              "/scaling/force_N: missing; the reference point of the values");
+  preset_case("preset_scaling_eq43_needs_b_d",
+              Replace(kPreset, "}}",
+                      R"(, "U": 2}, "scaling": {"force_N": 30, "period_s": 0.004,)"
+                      R"( "rules": {"U": "eq43"}}})"),
+              "/scaling/rules/U: rule \"eq43\" needs m_d_kg in /values");
+  // The scenario's side: a file for another controller, a file that is not there, a name that
+  // no folder has, a folder on the search path that is not there.
+  c.push_back({"preset_file_for_other_mode",
+               Replace(by_path, "\"exp\"", "\"recip\""),
+               {},
+               "/control/controller/preset: preset file \"p.json\" is for controller \"dahi\" "
+               "in mode \"exp\", not \"dahi\" in mode \"recip\""});
+  c.back().prepare = [=](const std::string& d) { test::WriteFile(d + "/p.json", kPreset); };
+  c.push_back({"preset_file_missing", by_path, {}, "{dir}/p.json: "});
+  c.back().names_file = false;
+  c.push_back({"preset_name_unknown",
+               Replace(kDahi, "\"paper-sim\"", "\"mine\""),
+               {},
+               "/control/controller/preset: no preset \"mine\" for controller \"dahi\" in mode "
+               "\"exp\" (forcebench list shows the presets)"});
+  c.push_back({"preset_folder_bad_file",
+               Replace(kDahi, "\"paper-sim\"", "\"mine\""),
+               {},
+               "{dir}/presets/bad.json: /values/beta: not a parameter of controller \"dahi\"",
+               "{dir}/case.json",
+               "--presets {dir}/presets"});
+  c.back().names_file = false;
+  c.back().prepare = [=](const std::string& d) {
+    WriteMaking(d + "/presets/a.json", kPreset);
+    test::WriteFile(d + "/presets/bad.json", Replace(kPreset, "alpha_per_N", "beta"));
+  };
+  c.push_back({"preset_folder_twice",
+               Replace(kDahi, "\"paper-sim\"", "\"mine\""),
+               {},
+               "{dir}/presets/b.json: preset \"mine\" for dahi exp is also defined by "
+               "{dir}/presets/a.json; one folder holds each preset once",
+               "{dir}/case.json",
+               "--presets {dir}/presets"});
+  c.back().names_file = false;
+  c.back().prepare = [=](const std::string& d) {
+    WriteMaking(d + "/presets/a.json", kPreset);
+    test::WriteFile(d + "/presets/b.json", kPreset);
+  };
+  c.push_back({"presets_option_not_a_folder",
+               kDahi,
+               {},
+               "--presets {dir}/nothing: not a folder",
+               "{dir}/case.json",
+               "--presets {dir}/nothing"});
+  c.back().names_file = false;
+  c.push_back({"preset_path_env_missing_folder",
+               Replace(kDahi, "\"paper-sim\"", "\"mine\""),
+               {},
+               "{dir}/nothing: preset folder not found (FORCEBENCH_PRESET_PATH, --presets)",
+               "{dir}/case.json",
+               "",
+               "FORCEBENCH_PRESET_PATH={dir}/nothing"});
+  c.back().names_file = false;
+  // A scaled value that leaves its range (σ_max 0.05 at f_d = 30 N; U = 1/σ_max by the rule).
+  c.push_back({"preset_scaled_out_of_range",
+               Replace(kDahi, "\"exp\"", "\"recip\", \"sigma_max\": 0"),
+               {},
+               "/control/controller/U: inf (preset \"paper-sim\" scaled by 1/sigma_max) is out of "
+               "range; allowed [0, inf)"});
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "runner/schema.h"
+#include "scenario/preset_file.h"
 
 namespace fb {
 namespace {
@@ -87,11 +88,13 @@ TEST(Config, EveryRegisteredSectionIsWellDeclared) {
   }
 }
 
-// Presets name parameters their controller declares (a misspelt one would fail here).
+// The shipped preset files name parameters their controller declares (a misspelt one would
+// fail to load), and there are the eight of the two studies.
 TEST(Config, PresetsNameDeclaredParameters) {
   const ScenarioSchema& s = DefaultSchema();
-  ASSERT_FALSE(s.presets.empty());
-  for (const Preset& p : s.presets) {
+  const PresetListing l = ListPresets(s.controllers);
+  ASSERT_EQ(l.presets.size(), 8u);
+  for (const Preset& p : l.presets) {
     const SectionType* c = FindType(s.controllers, p.controller);
     ASSERT_NE(c, nullptr) << p.controller;
     for (const PresetValue& v : p.values)

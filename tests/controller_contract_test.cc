@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "control/registry.h"
+#include "runner/schema.h"
+#include "scenario/preset_file.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -129,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(EveryController, Contract, ::testing::ValuesIn(Names())
                          [](const auto& info) { return info.param; });
 
 TEST(Registry, PresetsNameRealParametersAndPassChecks) {
-  for (const Preset& p : PresetTable()) {
+  for (const Preset& p : ListPresets(DefaultSchema().controllers).presets) {
     const ControllerEntry* e = FindController(p.controller);
     ASSERT_NE(e, nullptr) << p.controller;
     const ParamTable& table = e->section.table;

@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "plant/mujoco/model_files.h"
 #include "scenario/json_strict.h"
+#include "scenario/preset_file.h"
 
 namespace fb {
 namespace {
@@ -52,6 +53,7 @@ void AddListCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("list",
                                      "List scenarios, controllers and their parameters, presets, "
                                      "models");
+  AddPresetsOption(cmd);
   cmd->add_option("--scenarios", *dir, "folder searched for scenario files")->capture_default_str();
   cmd->add_flag("--markdown", *markdown,
                 "print the scenario reference (every section, key, default, range) as Markdown");
@@ -68,8 +70,12 @@ void AddListCommand(CLI::App& app, int* exit_code) {
       std::printf("  %s: %s\n", t.name.c_str(), t.summary.c_str());
       PrintTable(t.table);
     }
-    std::printf("\npresets (/control/controller/preset):\n");
-    for (const Preset& p : schema.presets) {
+    std::printf("\npresets (/control/controller/preset; searched in");
+    for (const std::string& d : PresetSearchPath()) std::printf(" %s", d.c_str());
+    std::printf("):\n");
+    const PresetListing listing = ListPresets(schema.controllers);
+    for (std::size_t i = 0; i < listing.presets.size(); ++i) {
+      const Preset& p = listing.presets[i];
       std::printf("  %s for %s%s:", p.name.c_str(), p.controller.c_str(),
                   p.mode.empty() ? "" : (" mode " + p.mode).c_str());
       for (const PresetValue& v : p.values) {
@@ -78,7 +84,16 @@ void AddListCommand(CLI::App& app, int* exit_code) {
         else
           std::printf(" %s=%s", v.name.c_str(), v.choice.c_str());
       }
-      std::printf("\n      %s\n", p.rationale.c_str());
+      std::printf("\n      from %s%s\n", p.source.c_str(),
+                  listing.shadowed[i] ? " (shadowed by the same preset in an earlier folder)" : "");
+      if (!p.scaling.rules.empty()) {
+        std::printf("      scaled from f_d = %g N, T = %g s:", p.scaling.force_N,
+                    p.scaling.period_s);
+        for (const auto& [name, rule] : p.scaling.rules)
+          std::printf(" %s by %s", name.c_str(), rule.c_str());
+        std::printf("\n");
+      }
+      std::printf("      %s\n", p.rationale.c_str());
     }
     std::printf("\nmodels (in %s):\n", ModelsDir().c_str());
     namespace fs = std::filesystem;

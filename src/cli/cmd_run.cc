@@ -116,6 +116,7 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd =
       app.add_subcommand("run", "Run scenarios; write results/<run>/ and print a summary table");
   cmd->add_option("scenarios", args->scenarios, "scenario files or folders of them")->required();
+  AddPresetsOption(cmd);
   cmd->add_option("--set", args->sets,
                   "override a value: /json/pointer=VALUE (JSON, or a bare string); repeatable");
   cmd->add_option("--only", args->only,

@@ -213,6 +213,7 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       "array) into OUT/<sweep>/, write summary.csv, summary.json and pareto.csv. Exit 1 when "
       "a task did not complete");
   cmd->add_option("sweep", a->target, "a sweep file, or a sweep folder (with --collect)");
+  AddPresetsOption(cmd);
   cmd->add_option("-j,--jobs", a->jobs, "worker processes of the local backend")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "folder that receives <sweep>/")->capture_default_str();

@@ -22,8 +22,12 @@ void AddSweepCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
 // True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a
-// baseline (*.baseline.json), which live beside the scenarios they check.
+// baseline (*.baseline.json), which live beside the scenarios they check, nor a preset file
+// (*.preset.json, or any file in a folder named presets).
 bool IsScenarioFileName(const std::string& path);
+// Adds --presets DIR (repeatable) to a verb: folders searched for presets before the shipped
+// ones, for this process and the workers it starts (scenario/preset_file.h).
+void AddPresetsOption(CLI::App* cmd);
 // Expands folders into the scenario files below them (sorted, see IsScenarioFileName); keeps
 // files as given.
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);

@@ -4,16 +4,31 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "scenario/preset_file.h"
 
 namespace fb {
 
 bool IsScenarioFileName(const std::string& path) {
   const std::filesystem::path p(path);
   const std::string name = p.filename().string();
-  const std::string suffix = ".baseline.json";
-  const bool baseline = name.size() > suffix.size() &&
-                        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  return p.extension() == ".json" && name != "claims.json" && !baseline;
+  const auto ends_with = [&](const std::string& suffix) {
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  const bool preset = ends_with(".preset.json") || p.parent_path().filename() == "presets";
+  return p.extension() == ".json" && name != "claims.json" && !ends_with(".baseline.json") &&
+         !preset;
+}
+
+void AddPresetsOption(CLI::App* cmd) {
+  cmd->add_option_function<std::vector<std::string>>(
+      "--presets",
+      [](const std::vector<std::string>& dirs) {
+        // The last one given is searched first; every one before the shipped presets.
+        for (const std::string& d : dirs) AddPresetFolder(d);
+      },
+      "folder of preset files searched before the shipped ones (also FORCEBENCH_PRESET_PATH); "
+      "repeatable");
 }
 
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args) {

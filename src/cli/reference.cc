@@ -1,8 +1,10 @@
 #include "cli/reference.h"
 
+#include <filesystem>
 #include <string>
 
 #include "runner/schema.h"
+#include "scenario/preset_file.h"
 
 namespace fb {
 namespace {
@@ -56,9 +58,21 @@ void PrintScenarioReference(std::FILE* out) {
     Table(out, t.table);
   }
   std::fprintf(out,
-               "### Presets\n\n| preset | controller | values | reasoning |\n|---|---|---|---|\n");
-  for (const Preset& p : schema.presets) {
-    std::string values;
+               "### Presets\n\nShipped in `scenarios/presets/` (installed to "
+               "`share/forcebench/presets`), one JSON file each; a scenario names one by name "
+               "(searched in `--presets DIR`, then `FORCEBENCH_PRESET_PATH`, then the shipped "
+               "folder) or by its file (a path ending in `.json`, relative to the scenario). "
+               "A scaled preset's values are stated for its reference f_d and T and multiplied, "
+               "when the scenario does not set them, by `1/f_d` (f_d,ref / f_d), `eq43` "
+               "((m_d + b_d T)/(b_d T) over its value at the reference) or `1/sigma_max` "
+               "(σ_max,ref / σ_max).\n\n"
+               "| preset | controller | values | scaling | file | derivation |\n"
+               "|---|---|---|---|---|---|\n");
+  for (const Preset& p : ListPresets(schema.controllers).presets) {
+    // Only the shipped folder: the reference is the same on every machine.
+    const std::filesystem::path file(p.source);
+    if (file.parent_path() != std::filesystem::path(ShippedPresetsDir())) continue;
+    std::string values, scaling;
     for (const PresetValue& v : p.values) {
       char buf[64];
       if (v.choice.empty())
@@ -67,8 +81,17 @@ void PrintScenarioReference(std::FILE* out) {
         std::snprintf(buf, sizeof(buf), "%s=%s", v.name.c_str(), v.choice.c_str());
       values += (values.empty() ? "" : ", ") + std::string(buf);
     }
-    std::fprintf(out, "| `%s` | %s%s | %s | %s |\n", p.name.c_str(), p.controller.c_str(),
-                 p.mode.empty() ? "" : (" " + p.mode).c_str(), values.c_str(), p.rationale.c_str());
+    if (!p.scaling.rules.empty()) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "from f_d = %g N, T = %g s:", p.scaling.force_N,
+                    p.scaling.period_s);
+      scaling = buf;
+      for (const auto& [name, rule] : p.scaling.rules) scaling += " " + name + " by `" + rule + "`";
+      scaling += ". " + p.scaling.derivation;
+    }
+    std::fprintf(out, "| `%s` | %s%s | %s | %s | `scenarios/presets/%s` | %s |\n", p.name.c_str(),
+                 p.controller.c_str(), p.mode.empty() ? "" : (" " + p.mode).c_str(), values.c_str(),
+                 scaling.c_str(), file.filename().string().c_str(), p.rationale.c_str());
   }
   std::fprintf(out, "\n## `/task`\n\n");
   Table(out, schema.task.table);

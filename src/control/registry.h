@@ -45,7 +45,4 @@ ControllerEntry ControllerRow(std::string name, std::string summary,
 const std::vector<ControllerEntry>& ControllerRegistry();
 const ControllerEntry* FindController(const std::string& name);
 
-// The shipped presets (presets.cc), with the reasoning for each.
-const std::vector<Preset>& PresetTable();
-
 }  // namespace fb

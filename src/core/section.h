@@ -45,20 +45,33 @@ SectionType SectionOf(std::string name, std::string summary,
   return t;
 }
 
-// A named set of parameter values for one controller type (and, for DAHI, one mode).
+// A named set of parameter values for one controller type (and, for DAHI, one mode), read from
+// a preset file (scenario/preset_file.h).
 struct PresetValue {
   PresetValue(std::string n, double v) : name(std::move(n)), number(v) {}
   PresetValue(std::string n, const char* c) : name(std::move(n)), choice(c) {}
+  PresetValue(std::string n, std::string c, bool) : name(std::move(n)), choice(std::move(c)) {}
   std::string name;
   double number = 0.0;
   std::string choice;  // non-empty for choice parameters
+};
+// How a preset's numbers follow the task (issue 12): each value named in rules is its value in
+// `values` (derived for force_N and period_s) times a dimensionless factor of the scenario,
+// exactly 1 at the reference point.
+struct PresetScaling {
+  double force_N = 0.0;   // f_d the values were derived for; 0 = no scaling
+  double period_s = 0.0;  // T the values were derived for
+  std::vector<std::pair<std::string, std::string>> rules;  // parameter -> rule (preset_file.h)
+  std::string derivation;
 };
 struct Preset {
   std::string name;        // e.g. "paper-sim"
   std::string controller;  // registry name
   std::string mode;        // "" = any; else the value of the controller's "mode" parameter
   std::vector<PresetValue> values;
-  std::string rationale;
+  std::string rationale;  // the file's "derivation"
+  PresetScaling scaling;
+  std::string source;  // the file it was read from
 };
 
 }  // namespace fb

@@ -135,6 +135,13 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   ctl["type"] = s.controller.type;
   if (!s.controller.mode.empty()) ctl["mode"] = s.controller.mode;
   ctl["preset"] = s.controller.preset;
+  // The values a scaled preset resolved to for this task (issue 12).
+  if (!s.controller.scaled.empty()) {
+    ordered_json sc;
+    for (const ScaledPresetValue& v : s.controller.scaled)
+      sc[v.name] = {{"value", v.value}, {"factor", v.factor}, {"rule", v.rule}};
+    ctl["preset_scaled"] = sc;
+  }
   for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.config, T))
     std::visit([&, key = k](auto x) { ctl[key] = x; }, v);
   m["controller"] = ctl;

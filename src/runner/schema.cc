@@ -15,7 +15,6 @@ const ScenarioSchema& DefaultSchema() {
     s.workpieces = WorkpieceTypes();
     for (const PlantPair& p : PlantPairs()) s.pairs.emplace_back(p.plant, p.workpiece);
     for (const ControllerEntry& e : ControllerRegistry()) s.controllers.push_back(e.section);
-    s.presets = PresetTable();
     s.sensor = SectionOf<SensorParams>("", "");
     s.metrics = SectionOf<MetricsParams>("", "");
     s.outputs = SectionOf<OutputParams>("", "");

@@ -12,6 +12,7 @@
 #include "core/text.h"
 #include "core/ticks.h"
 #include "scenario/json_strict.h"
+#include "scenario/preset_file.h"
 #include "scenario/scenario.h"
 
 namespace fb {
@@ -238,9 +239,60 @@ Section ReadRegistered(const Context& cx, const json& doc, const std::string& ke
   return s;
 }
 
+// The preset the scenario names (by name, or by the path of its file), for its controller.
+Preset FindPreset(const Context& cx, const ScenarioSchema& schema, const std::string& ref,
+                  const std::string& controller, const std::string& mode, const std::string& ptr) {
+  Preset p;
+  if (IsPresetPath(ref)) {
+    p = LoadPresetFile(PresetPathFor(ref, cx.source()), schema.controllers);
+    if (p.controller != controller || (!p.mode.empty() && p.mode != mode))
+      cx.Fail(ptr, "preset file " + Quoted(ref) + " is for controller \"" + p.controller + "\"" +
+                       (p.mode.empty() ? "" : " in mode \"" + p.mode + "\"") + ", not \"" +
+                       controller + "\"" + (mode.empty() ? "" : " in mode \"" + mode + "\""));
+    return p;
+  }
+  if (!FindNamedPreset(schema.controllers, ref, controller, mode, &p))
+    cx.Fail(ptr, "no preset " + Quoted(ref) + " for controller \"" + controller + "\"" +
+                     (mode.empty() ? "" : " in mode \"" + mode + "\"") +
+                     " (forcebench list shows the presets)");
+  return p;
+}
+
+// Sets the values the preset's scaling rules derive from this scenario, for every scaled
+// parameter the scenario does not set itself.
+void ApplyScaling(const Context& cx, const Preset& preset, const json& obj, const ParamTable& table,
+                  const std::string& ptr, const TaskParams& task, double period_s,
+                  ParamValues* values, std::vector<ScaledPresetValue>* scaled) {
+  PresetTask t;
+  t.force_N = task.force_N;
+  t.period_s = period_s;
+  const auto num = [&](const char* n) { return FindParam(table, n) ? values->Num(n) : 0.0; };
+  t.m_d_kg = num("m_d_kg");
+  t.b_d_N_s_per_m = num("b_d_N_s_per_m");
+  t.sigma_max = num("sigma_max");
+  for (const auto& [name, rule] : preset.scaling.rules) {
+    if (obj.contains(name)) continue;
+    ScaledPresetValue v;
+    v.name = name;
+    v.rule = rule;
+    v.factor = PresetScaleFactor(preset, rule, t);
+    double base = 0.0;
+    for (const PresetValue& pv : preset.values)
+      if (pv.name == name) base = pv.number;
+    v.value = base * v.factor;
+    const ParamSpec* spec = FindParam(table, name);
+    if (!std::isfinite(v.value) || !spec->InRange(v.value))
+      cx.Fail(ptr + "/" + name, Number(v.value) + " (preset " + Quoted(preset.name) +
+                                    " scaled by " + rule + ") is out of range; allowed " +
+                                    spec->RangeText());
+    values->SetNum(name, v.value);
+    scaled->push_back(v);
+  }
+}
+
 ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema,
                                  const json& control, const SectionContext& sx,
-                                 ordered_json* echo) {
+                                 const TaskParams& task, ordered_json* echo) {
   const std::string ptr = "/control/controller";
   if (!control.contains("controller")) cx.Fail(ptr, "missing; a scenario names its controller");
   const json& obj = control["controller"];
@@ -257,9 +309,11 @@ ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema
   }
   const ParamTable& table = entry->table;
   ParamValues values = ParamValues::Defaults(table);
+  Preset preset;
   if (obj.contains("preset")) {
-    if (!obj["preset"].is_string()) cx.Fail(ptr + "/preset", "expected a string");
-    c.preset = obj["preset"].get<std::string>();
+    if (!obj["preset"].is_string() || obj["preset"].get<std::string>().empty())
+      cx.Fail(ptr + "/preset", "expected a preset name or a preset file (*.json)");
+    const std::string ref = obj["preset"].get<std::string>();
     std::string mode;
     if (FindParam(table, "mode")) {
       mode = values.Choice("mode");
@@ -271,14 +325,10 @@ ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema
           cx.Fail(ptr + "/mode", Quoted(mode) + " is not allowed; expected " + spec->RangeText());
       }
     }
-    const Preset* preset = schema.FindPreset(c.preset, c.type, mode);
-    if (!preset)
-      cx.Fail(ptr + "/preset", "no preset " + Quoted(c.preset) + " for controller \"" + c.type +
-                                   "\"" + (mode.empty() ? "" : " in mode \"" + mode + "\"") +
-                                   " (forcebench list shows the presets)");
-    for (const PresetValue& pv : preset->values) {
-      if (!FindParam(table, pv.name))
-        throw std::logic_error("preset " + preset->name + " sets undeclared " + pv.name);
+    preset = FindPreset(cx, schema, ref, c.type, mode, ptr + "/preset");
+    c.preset = IsPresetPath(ref) ? preset.source : ref;
+    c.preset_source = preset.source;
+    for (const PresetValue& pv : preset.values) {
       if (pv.choice.empty())
         values.SetNum(pv.name, pv.number);
       else
@@ -286,6 +336,7 @@ ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema
     }
   }
   ReadTable(cx, obj, table, ptr, &values, {"type", "preset"});
+  ApplyScaling(cx, preset, obj, table, ptr, task, sx.period_s, &values, &c.scaled);
   if (FindParam(table, "mode")) c.mode = values.Choice("mode");
   c.config = entry->bind(values);
   CheckSection(cx, *entry, c.config, sx, ptr);
@@ -357,8 +408,11 @@ Scenario Validate(const Context& cx, const ScenarioSchema& schema, const json& d
   s.control = FromValues<ControlParams>(
       ReadPlain(cx, doc, "control", schema.control.table, &r, {"controller"}));
   const SectionContext sx{s.period_s(), s.timestep_s()};
-  s.controller = ReadController(cx, schema, Member(doc, "control"), sx, &r["control"]);
-  s.task = FromValues<TaskParams>(ReadPlain(cx, doc, "task", schema.task.table, &r));
+  // The task comes first: a scaled preset needs f_d (the echo keeps its order of sections).
+  ordered_json task_echo;
+  s.task = FromValues<TaskParams>(ReadPlain(cx, doc, "task", schema.task.table, &task_echo));
+  s.controller = ReadController(cx, schema, Member(doc, "control"), sx, s.task, &r["control"]);
+  r["task"] = task_echo["task"];
   s.sensor = ReadRegistered(cx, doc, "sensor", schema.sensor, &r);
   s.metrics = ReadRegistered(cx, doc, "metrics", schema.metrics, &r);
   s.outputs = ReadRegistered(cx, doc, "outputs", schema.outputs, &r);

@@ -36,9 +36,19 @@ struct Section {
   }
 };
 
+// A value a scaled preset resolved to for this scenario (scenario/preset_file.h).
+struct ScaledPresetValue {
+  std::string name;  // the parameter
+  std::string rule;  // e.g. "1/f_d"
+  double factor = 1.0;
+  double value = 0.0;  // the value used: the preset's value times factor
+};
+
 struct ControllerSection : Section {
-  std::string preset;  // "" when none
-  std::string mode;    // the value of its "mode" parameter; "" when it has none (HI, AHI)
+  std::string preset;                     // "" when none; a preset file's path made absolute
+  std::string preset_source;              // the preset file the values came from
+  std::vector<ScaledPresetValue> scaled;  // the values the preset's scaling rules set
+  std::string mode;  // the value of its "mode" parameter; "" when it has none (HI, AHI)
 };
 
 struct Scenario {

@@ -8,12 +8,4 @@ const SectionType* FindType(const std::vector<SectionType>& types, const std::st
   return nullptr;
 }
 
-const Preset* ScenarioSchema::FindPreset(const std::string& name, const std::string& controller,
-                                         const std::string& mode) const {
-  for (const Preset& p : presets)
-    if (p.name == name && p.controller == controller && (p.mode.empty() || p.mode == mode))
-      return &p;
-  return nullptr;
-}
-
 }  // namespace fb

@@ -19,16 +19,12 @@ struct ScenarioSchema {
   // The (plant, workpiece) types that can be combined.
   std::vector<std::pair<std::string, std::string>> pairs;
   SectionType sensor, metrics, outputs;
-  std::vector<Preset> presets;
+  // Presets are files, found when a scenario names one (scenario/preset_file.h).
 
   // The scenario layer's own sections.
   SectionType physics = SectionOf<PhysicsParams>("", "");
   SectionType control = SectionOf<ControlParams>("", "");
   SectionType task = SectionOf<TaskParams>("", "");
-
-  // The preset for (name, controller, mode), or nullptr.
-  const Preset* FindPreset(const std::string& name, const std::string& controller,
-                           const std::string& mode) const;
 };
 
 // The entry called name, or nullptr.
