@@ -89,11 +89,13 @@ TEST(Config, EveryRegisteredSectionIsWellDeclared) {
 }
 
 // The shipped preset files name parameters their controller declares (a misspelt one would
-// fail to load), and there are the eight of the two studies.
+// fail to load), and the eight of the two studies are among them.
 TEST(Config, PresetsNameDeclaredParameters) {
   const ScenarioSchema& s = DefaultSchema();
   const PresetListing l = ListPresets(s.controllers);
-  ASSERT_EQ(l.presets.size(), 8u);
+  int paper = 0;
+  for (const Preset& p : l.presets) paper += p.name == "paper-sim" || p.name == "paper-exp";
+  EXPECT_EQ(paper, 8);
   for (const Preset& p : l.presets) {
     const SectionType* c = FindType(s.controllers, p.controller);
     ASSERT_NE(c, nullptr) << p.controller;

@@ -133,6 +133,7 @@ TEST(PresetFiles, ByNameOnTheSearchPath) {
   const std::string dir = test::TempDir("preset-dir");
   test::WriteFile(dir + "/mine.json", kMine);
   test::WriteFile(dir + "/sim.json", With(kMine, "\"mine\"", "\"paper-sim\""));
+  const std::size_t n_shipped = ListPresets(DefaultSchema().controllers).presets.size();
   setenv("FORCEBENCH_PRESET_PATH", dir.c_str(), 1);
   const Scenario mine = LoadText(With(kDahiExp, "PRESET", "mine"), "m").at(0);
   EXPECT_EQ(Dahi(mine).alpha_per_N, 0.4);
@@ -140,7 +141,7 @@ TEST(PresetFiles, ByNameOnTheSearchPath) {
   const Scenario shadow = LoadText(With(kDahiExp, "PRESET", "paper-sim"), "m").at(0);
   EXPECT_EQ(Dahi(shadow).alpha_per_N, 0.4);
   const PresetListing l = ListPresets(DefaultSchema().controllers);
-  ASSERT_EQ(l.presets.size(), 10u);
+  ASSERT_EQ(l.presets.size(), n_shipped + 2);
   EXPECT_EQ(l.presets[0].source, dir + "/mine.json");
   int shadowed = 0;
   for (std::size_t i = 0; i < l.presets.size(); ++i)
