@@ -1,15 +1,20 @@
 // One contract, every registered controller (crocoddyl's factory tests): builds from its
 // declared defaults, reset is idempotent, finite in -> finite out, NaN in -> held output and a
-// flagged status, and Update() allocates nothing.
+// flagged status, the sign convention, and Update() allocates nothing (control/contract.h).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <thread>
+#include <tuple>
 #include <vector>
 
+#include "control/contract.h"
 #include "control/registry.h"
+#include "core/config.h"
+#include "core/errors.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -31,92 +36,20 @@ namespace {
 
 constexpr double kT = 0.004;
 
-class Contract : public ::testing::TestWithParam<std::string> {
- protected:
-  std::unique_ptr<Controller> Make() const {
-    const ControllerEntry* e = FindController(GetParam());
-    const std::any v = e->section.bind(ParamValues::Defaults(e->section.table));
-    EXPECT_EQ(e->section.check(v, SectionContext{kT, kT / 8}), "")
-        << "defaults must pass their own check";
-    return e->make(v, kT);
-  }
-  static ControlInput Input(long k) {
-    ControlInput in;
-    in.t_s = k * kT;
-    in.f_e_N = k < 50 ? 0.0 : 25.0 + 5.0 * std::sin(0.1 * k);
-    in.f_d_N = 30.0;
-    in.x_d_m = 0.001 * k;
-    in.z_d_m = 0.2;
-    return in;
-  }
-};
+// The checks live in the library (control/contract.h), shared with `forcebench
+// check-controller`; here each runs as its own test, with this binary's allocation counter.
+class Contract : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
-TEST_P(Contract, ResetIsIdempotent) {
-  auto c = Make();
-  std::vector<double> first, second;
-  for (auto* out : {&first, &second}) {
-    c->Reset();
-    for (long k = 0; k < 500; ++k) {
-      const ControlOutput o = c->Update(Input(k));
-      out->push_back(o.x_c_m);
-      out->push_back(o.z_c_m);
-      for (size_t i = 0; i < c->TelemetryNames().size(); ++i) out->push_back(c->Telemetry()[i]);
-    }
-  }
-  ASSERT_EQ(first.size(), second.size());
-  for (size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], second[i]) << "at " << i;
-}
-
-TEST_P(Contract, FiniteInFiniteOut) {
-  auto c = Make();
-  c->Reset();
-  for (long k = 0; k < 2000; ++k) {
-    const ControlOutput o = c->Update(Input(k));
-    ASSERT_EQ(o.status, ControlStatus::kOk);
-    ASSERT_TRUE(std::isfinite(o.x_c_m) && std::isfinite(o.z_c_m)) << "tick " << k;
-    for (size_t i = 0; i < c->TelemetryNames().size(); ++i)
-      ASSERT_TRUE(std::isfinite(c->Telemetry()[i])) << c->TelemetryNames()[i];
-  }
-}
-
-TEST_P(Contract, NanInputHoldsTheLastCommandAndFlagsIt) {
-  auto c = Make();
-  c->Reset();
-  ControlOutput last;
-  for (long k = 0; k < 100; ++k) last = c->Update(Input(k));
-  for (double bad : {double(NAN), double(INFINITY)}) {
-    ControlInput in = Input(100);
-    in.f_e_N = bad;
-    const ControlOutput o = c->Update(in);
-    EXPECT_EQ(o.status, ControlStatus::kInputNotFinite);
-    EXPECT_EQ(o.x_c_m, last.x_c_m);
-    EXPECT_EQ(o.z_c_m, last.z_c_m);
-  }
-  // A NaN on the very first tick holds the reference.
-  c->Reset();
-  ControlInput in = Input(0);
-  in.f_d_N = NAN;
-  const ControlOutput o = c->Update(in);
-  EXPECT_EQ(o.status, ControlStatus::kInputNotFinite);
-  EXPECT_EQ(o.z_c_m, in.z_d_m);
-  // And the controller recovers on good input.
-  EXPECT_EQ(c->Update(Input(1)).status, ControlStatus::kOk);
-}
-
-TEST_P(Contract, UpdateAllocatesNothing) {
-  auto c = Make();
-  c->Reset();
-  c->Update(Input(0));
-  const long before = g_allocations.load();
-  for (long k = 1; k < 1000; ++k) c->Update(Input(k));
-  EXPECT_EQ(g_allocations.load() - before, 0);
-}
-
-TEST_P(Contract, TelemetryNamesCarryUnitsOrAreDimensionless) {
-  auto c = Make();
-  ASSERT_FALSE(c->TelemetryNames().empty());
-  for (const std::string& n : c->TelemetryNames())
-    EXPECT_TRUE(n == "sigma" || n.find('_') != std::string::npos) << n;
+TEST_P(Contract, Holds) {
+  const auto& [controller, check] = GetParam();
+  const ControllerEntry* e = FindController(controller);
+  ASSERT_NE(e, nullptr);
+  ContractOptions opt;
+  opt.period_s = kT;
+  opt.allocations = [] { return g_allocations.load(); };
+  const ContractResult r = RunContractCheck(*e, check, opt);
+  EXPECT_TRUE(r.passed) << controller << " " << check << ": " << r.detail;
+  EXPECT_FALSE(r.skipped) << r.detail;
 }
 
 std::vector<std::string> Names() {
@@ -125,8 +58,124 @@ std::vector<std::string> Names() {
   return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryController, Contract, ::testing::ValuesIn(Names()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(EveryController, Contract,
+                         ::testing::Combine(::testing::ValuesIn(Names()),
+                                            ::testing::ValuesIn(ContractCheckNames())),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                         });
+
+// The checks can fail: a controller that breaks each rule is caught by that rule.
+class Broken final : public Controller {
+ public:
+  explicit Broken(int flaw) : flaw_(flaw) {}
+  void Reset() override {
+    if (flaw_ != 1) e_ = 0.0;  // flaw 1: Reset() forgets the state
+  }
+  ControlOutput Update(const ControlInput& in) noexcept override {
+    e_ -= 1e-5;
+    if (flaw_ == 2 && in.t_s > 1.0) e_ = NAN;           // flaw 2: goes non-finite
+    if (flaw_ == 4) scratch_ = std::vector<double>(8);  // flaw 4: allocates every tick
+    ControlOutput o;
+    o.x_c_m = in.x_d_m;
+    o.z_c_m = in.z_d_m + (flaw_ == 3 ? -e_ : e_);  // flaw 3: presses the wrong way
+    return o;                                      // every flaw: no NaN hold
+  }
+  const std::vector<std::string>& TelemetryNames() const override { return names_; }
+  const double* Telemetry() const override { return &e_; }
+
+ private:
+  int flaw_;
+  double e_ = 0.0;
+  std::vector<double> scratch_;
+  std::vector<std::string> names_{"e_m"};
+};
+
+struct BrokenParams {
+  int flaw = 0;
+  template <class V>
+  void Visit(V& v) {
+    v(flaw, Integer("flaw", 0, 9, "which rule to break"));
+  }
+};
+
+ControllerEntry BrokenRow(int flaw) {
+  ControllerEntry e;
+  e.section = SectionOf<BrokenParams>("broken", "breaks the contract");
+  e.make = [flaw](const std::any&, double) { return std::make_unique<Broken>(flaw); };
+  return e;
+}
+
+TEST(ContractChecks, CatchEachBrokenRule) {
+  ContractOptions opt;
+  opt.allocations = [] { return g_allocations.load(); };
+  const std::vector<std::pair<int, std::string>> cases = {
+      {0, "non_finite_input_holds"},   {1, "reset_is_idempotent"},
+      {2, "finite_in_finite_out"},     {3, "too_little_force_presses_down"},
+      {4, "update_allocates_nothing"},
+  };
+  for (const auto& [flaw, check] : cases) {
+    const ContractResult r = RunContractCheck(BrokenRow(flaw), check, opt);
+    EXPECT_FALSE(r.passed) << "flaw " << flaw << " passes " << check;
+    EXPECT_FALSE(r.detail.empty());
+    std::printf("flaw %d, %s: %s\n", flaw, check.c_str(), r.detail.c_str());
+  }
+  // A factory that throws fails the check, naming the exception.
+  ControllerEntry throws = BrokenRow(0);
+  throws.make = [](const std::any&, double) -> std::unique_ptr<Controller> {
+    throw std::runtime_error("no hardware");
+  };
+  const ContractResult r = RunContractCheck(throws, "reset_is_idempotent", opt);
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.detail, "threw: no hardware");
+  // Without a counter the allocation check is skipped, not passed silently.
+  EXPECT_TRUE(RunContractCheck(BrokenRow(4), "update_allocates_nothing", {}).skipped);
+}
+
+// Rows added at run time: found by name, listed after the built-in ones, never twice.
+TEST(Registry, RegistersRowsAtRunTimeAndRefusesDuplicates) {
+  const std::uint64_t gen = ControllerRegistryGeneration();
+  ControllerEntry a = BrokenRow(0);
+  a.section.name = "test-extra-a";
+  RegisterControllers({a}, "/tmp/a.so");
+  EXPECT_EQ(ControllerRegistryGeneration(), gen + 1);
+  const ControllerEntry* found = FindController("test-extra-a");
+  ASSERT_NE(found, nullptr);
+  EXPECT_EQ(found->origin, "/tmp/a.so");
+  EXPECT_TRUE(found->derived) << "a row without derived values gets an empty one";
+  EXPECT_EQ(FindController("hi")->origin, "built-in");
+  EXPECT_EQ(ControllerRegistry().back().name(), "test-extra-a");
+  try {
+    ControllerEntry hi = BrokenRow(0);
+    hi.section.name = "hi";
+    RegisterControllers({hi}, "/tmp/b.so");
+    FAIL() << "a duplicate name was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/tmp/b.so: controller \"hi\" is already registered (built-in); give it "
+                 "another name");
+  }
+  ControllerEntry b = BrokenRow(0), c = BrokenRow(0);
+  b.section.name = c.section.name = "test-extra-b";
+  EXPECT_THROW(RegisterControllers({b, c}, "/tmp/c.so"), InputError);
+  EXPECT_EQ(FindController("test-extra-b"), nullptr) << "all or none";
+  EXPECT_EQ(ControllerRegistryGeneration(), gen + 1);
+  // The pointer handed out stays valid while many rows are added from another thread.
+  std::thread writer([] {
+    for (int i = 0; i < 200; ++i) {
+      ControllerEntry r = BrokenRow(0);
+      r.section.name = "test-many-" + std::to_string(i);
+      RegisterControllers({r}, "thread");
+    }
+  });
+  long seen = 0;
+  for (int i = 0; i < 2000; ++i) seen += FindController("hi") != nullptr;
+  writer.join();
+  EXPECT_EQ(seen, 2000);
+  EXPECT_EQ(found, FindController("test-extra-a"));
+  EXPECT_EQ(found->name(), "test-extra-a");
+  EXPECT_NE(FindController("test-many-199"), nullptr);
+}
 
 TEST(Registry, PresetsNameRealParametersAndPassChecks) {
   for (const Preset& p : PresetTable()) {

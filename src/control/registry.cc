@@ -1,8 +1,15 @@
 #include "control/registry.h"
 
+#include <atomic>
+#include <deque>
+#include <mutex>
+#include <set>
+#include <shared_mutex>
+
 #include "control/ahi.h"
 #include "control/dahi.h"
 #include "control/hi.h"
+#include "core/errors.h"
 
 namespace fb {
 namespace {
@@ -23,10 +30,9 @@ DerivedValues DahiDerived(const DahiParams& p, double period_s) {
   return d;
 }
 
-}  // namespace
-
-const std::vector<ControllerEntry>& ControllerRegistry() {
-  static const std::vector<ControllerEntry> kRows = {
+// The shipped rows.
+std::vector<ControllerEntry> BuiltInRows() {
+  return {
       ControllerRow<HiController, HiParams>("hi", "hybrid impedance, σ = 0 (paper eq. 10-11)",
                                             CheckHi, HiDerived),
       ControllerRow<AhiController, AhiParams>(
@@ -36,13 +42,65 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
           "dahi", "dynamic adaptive hybrid impedance, σ from |Δf| and |Δf'| (paper eq. 29)",
           CheckDahi, DahiDerived),
   };
-  return kRows;
+}
+
+// The rows in a deque (appending keeps every row where it is: FindController's pointers stay
+// valid), guarded for readers during a registration.
+struct Registry {
+  std::shared_mutex mutex;
+  std::deque<ControllerEntry> rows;
+  std::atomic<std::uint64_t> generation{0};
+  Registry() {
+    for (ControllerEntry& e : BuiltInRows()) {
+      e.origin = "built-in";
+      rows.push_back(std::move(e));
+    }
+  }
+};
+
+Registry& TheRegistry() {
+  static Registry r;
+  return r;
+}
+
+}  // namespace
+
+std::vector<ControllerEntry> ControllerRegistry() {
+  Registry& r = TheRegistry();
+  std::shared_lock lock(r.mutex);
+  return {r.rows.begin(), r.rows.end()};
 }
 
 const ControllerEntry* FindController(const std::string& name) {
-  for (const ControllerEntry& e : ControllerRegistry())
+  Registry& r = TheRegistry();
+  std::shared_lock lock(r.mutex);
+  for (const ControllerEntry& e : r.rows)
     if (e.name() == name) return &e;
   return nullptr;
 }
+
+void RegisterControllers(std::vector<ControllerEntry> rows, const std::string& origin) {
+  Registry& r = TheRegistry();
+  std::unique_lock lock(r.mutex);
+  std::set<std::string> fresh;
+  for (ControllerEntry& e : rows) {
+    const std::string& n = e.name();
+    if (n.empty()) throw InputError(origin + ": a controller without a name");
+    if (!e.make || !e.section.bind)
+      throw InputError(origin + ": controller " + Quoted(n) + " has no factory or no binder");
+    for (const ControllerEntry& have : r.rows)
+      if (have.name() == n)
+        throw InputError(origin + ": controller " + Quoted(n) + " is already registered (" +
+                         have.origin + "); give it another name");
+    if (!fresh.insert(n).second)
+      throw InputError(origin + ": controller " + Quoted(n) + " is given twice");
+    if (!e.derived) e.derived = [](const std::any&, double) { return DerivedValues{}; };
+    e.origin = origin;
+  }
+  for (ControllerEntry& e : rows) r.rows.push_back(std::move(e));
+  r.generation.fetch_add(1);
+}
+
+std::uint64_t ControllerRegistryGeneration() { return TheRegistry().generation.load(); }
 
 }  // namespace fb

@@ -9,7 +9,8 @@
 
 namespace fb {
 
-// Built once, on first use; safe to call from several threads.
+// Built on first use and again after a plugin adds controllers (an earlier schema stays valid);
+// safe to call from several threads.
 const ScenarioSchema& DefaultSchema();
 
 // LoadScenarioFile / LoadScenarioJson (scenario/scenario.h) with DefaultSchema().
