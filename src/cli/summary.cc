@@ -1,6 +1,7 @@
 #include "cli/summary.h"
 
 #include <cmath>
+#include <string>
 
 #include "control/ahi.h"
 
@@ -48,11 +49,20 @@ void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out) {
   std::fprintf(out, "%-32s %-14s %-10s %-12s %10s %8s %9s %9s %9s %9s\n", "run", "controller",
                "outcome", "stability", "overshoot%", "rise_s", "rmse_N", "maxerr_N", "sig_appr",
                "sig_track");
+  // A controller without a σ (PI, most plugins) shows "-" there.
+  const auto sigma = [](double v) {
+    char buf[32];
+    if (std::isnan(v))
+      std::snprintf(buf, sizeof(buf), "%9s", "-");
+    else
+      std::snprintf(buf, sizeof(buf), "%9.5f", v);
+    return std::string(buf);
+  };
   for (const SummaryRow& r : rows)
-    std::fprintf(out, "%-32s %-14s %-10s %-12s %10.2f %8.3f %9.4f %9.4f %9.5f %9.5f\n",
-                 r.name.c_str(), r.controller.c_str(), r.outcome.c_str(), r.stability.c_str(),
-                 r.overshoot_pct, r.rise_time_s, r.rmse_N, r.max_abs_err_N, r.sigma_approach_mean,
-                 r.sigma_tracking_mean);
+    std::fprintf(out, "%-32s %-14s %-10s %-12s %10.2f %8.3f %9.4f %9.4f %s %s\n", r.name.c_str(),
+                 r.controller.c_str(), r.outcome.c_str(), r.stability.c_str(), r.overshoot_pct,
+                 r.rise_time_s, r.rmse_N, r.max_abs_err_N, sigma(r.sigma_approach_mean).c_str(),
+                 sigma(r.sigma_tracking_mean).c_str());
 }
 
 }  // namespace fb

@@ -9,6 +9,7 @@
 #include "control/ahi.h"
 #include "control/dahi.h"
 #include "control/hi.h"
+#include "control/pi.h"
 #include "core/errors.h"
 
 namespace fb {
@@ -29,6 +30,10 @@ DerivedValues DahiDerived(const DahiParams& p, double period_s) {
   d["sigma_max"] = p.sigma_max;
   return d;
 }
+// The integral time T_i = K_p / K_i (0 for a pure integral law).
+DerivedValues PiDerived(const PiParams& p, double) {
+  return {{"integral_time_s", p.ki_m_per_N_s > 0.0 ? p.kp_m_per_N / p.ki_m_per_N_s : 0.0}};
+}
 
 // The shipped rows.
 std::vector<ControllerEntry> BuiltInRows() {
@@ -41,6 +46,11 @@ std::vector<ControllerEntry> BuiltInRows() {
       ControllerRow<DahiController, DahiParams>(
           "dahi", "dynamic adaptive hybrid impedance, σ from |Δf| and |Δf'| (paper eq. 29)",
           CheckDahi, DahiDerived),
+      ControllerRow<PiController, PiParams>(
+          "pi",
+          "explicit PI force control around the position interface, with anti-windup (the "
+          "industrial baseline; not from the paper)",
+          CheckPi, PiDerived),
   };
 }
 
