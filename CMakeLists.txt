@@ -85,7 +85,10 @@ endfunction()
 fb_module(core)
 target_sources(fb_core PRIVATE ${FB_REVISION_CC})
 add_dependencies(fb_core fb_git_revision)
-fb_module(control DEPS fb_core Eigen3::Eigen)
+fb_module(control DEPS fb_core Eigen3::Eigen ${CMAKE_DL_LIBS})
+# A controller plugin (control/plugin.h) links these two into its shared library: they are
+# built position-independent for that.
+set_target_properties(fb_core fb_control PROPERTIES POSITION_INDEPENDENT_CODE ON)
 fb_module(sensing DEPS fb_core)
 fb_module(metrics DEPS fb_core)
 fb_module(scenario DEPS fb_core nlohmann_json::nlohmann_json)
@@ -122,6 +125,17 @@ if(FB_SANITIZE)
 endif()
 add_library(forcebench::forcebench ALIAS fb_library)
 
+# What a controller plugin links: forcebench::plugin (README "Controllers from a plugin"). The
+# static control and core libraries go into the plugin, their symbols hidden, so the plugin
+# depends on no symbol of the forcebench binary that loads it.
+add_library(fb_plugin INTERFACE)
+target_link_libraries(fb_plugin INTERFACE fb_control)
+target_link_options(fb_plugin INTERFACE "LINKER:--exclude-libs,ALL")
+set_target_properties(fb_plugin PROPERTIES EXPORT_NAME plugin)
+if(FB_SANITIZE)
+  target_link_options(fb_plugin INTERFACE -fsanitize=address,undefined)
+endif()
+
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cc)
 add_executable(forcebench ${cli_srcs})
 target_link_libraries(forcebench PRIVATE fb_library CLI11::CLI11)
@@ -131,7 +145,7 @@ target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 # package (find_package(forcebench) -> forcebench::forcebench).
 install(TARGETS forcebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb_record fb_runner
-                fb_gate fb_sweep fb_library
+                fb_gate fb_sweep fb_library fb_plugin
         EXPORT forcebenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
         FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "validation" EXCLUDE)

@@ -46,6 +46,14 @@ add_test(NAME install_and_use
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_and_use PROPERTIES TIMEOUT 600)
 
+# Out-of-tree controllers: examples/plugin_controller built against an install in a temporary
+# prefix, contract-checked, listed, run and swept with --plugin; the refused plugins of
+# tests/plugin/ each give their one-line error.
+add_test(NAME plugin_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_plugin.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
+
 # The regression gate forcebench runs on itself: the three suites against the committed
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/reference.h"
+#include "control/registry.h"
 #include "core/errors.h"
 #include "plant/mujoco/model_files.h"
 #include "scenario/json_strict.h"
@@ -65,7 +66,10 @@ void AddListCommand(CLI::App& app, int* exit_code) {
     std::printf("\ncontrollers (/control/controller/type):\n");
     const ScenarioSchema& schema = DefaultSchema();
     for (const SectionType& t : schema.controllers) {
-      std::printf("  %s: %s\n", t.name.c_str(), t.summary.c_str());
+      const ControllerEntry* e = FindController(t.name);
+      const bool plugin = e != nullptr && e->origin != "built-in";
+      std::printf("  %s: %s%s\n", t.name.c_str(), t.summary.c_str(),
+                  plugin ? (" (plugin " + e->origin + ")").c_str() : "");
       PrintTable(t.table);
     }
     std::printf("\npresets (/control/controller/preset):\n");

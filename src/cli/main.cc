@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "control/plugin_loader.h"
 #include "core/build_info.h"
 #include "core/errors.h"
 #include "core/text.h"
@@ -95,6 +96,19 @@ int main(int argc, char** argv) {
         "Exit codes: 0 ok, 1 a run diverged or a check failed, 2 bad input."};
     app.set_version_flag("--version", VersionText(), "print the version and what this build has");
     app.require_subcommand(1);
+    // Controller plugins (control/plugin.h), loaded before any command runs; --plugin may also
+    // follow the command (fallthrough).
+    std::vector<std::string> plugins;
+    app.add_option("--plugin", plugins,
+                   "load controllers from a plugin (.so) or a folder of them; repeatable, before "
+                   "or after the command; FORCEBENCH_PLUGINS=PATH:PATH adds more")
+        ->type_name("PATH")
+        ->allow_extra_args(false);  // one path per --plugin: what follows is the command's
+    app.fallthrough();
+    app.parse_complete_callback([&plugins] {
+      fb::LoadPlugins(fb::PluginPathsFromEnvironment());
+      fb::LoadPlugins(plugins);
+    });
     int exit_code = fb::kExitOk;
     fb::AddRunCommand(app, &exit_code);
     fb::AddValidateCommand(app, &exit_code);
@@ -103,6 +117,7 @@ int main(int argc, char** argv) {
     fb::AddCheckCommand(app, &exit_code);
     fb::AddCompareCommand(app, &exit_code);
     fb::AddSweepCommand(app, &exit_code);
+    fb::AddCheckControllerCommand(app, &exit_code);
     rc = Run(app, argc, argv, exit_code);
   }
   // Output that did not arrive (a full disk, a closed pipe) is a failure, not a success.

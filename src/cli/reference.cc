@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "control/registry.h"
 #include "runner/schema.h"
 
 namespace fb {
@@ -53,6 +54,9 @@ void PrintScenarioReference(std::FILE* out) {
                "preset.\n\n");
   for (const SectionType& t : schema.controllers) {
     std::fprintf(out, "### `\"type\": \"%s\"` — %s\n\n", t.name.c_str(), t.summary.c_str());
+    const ControllerEntry* e = FindController(t.name);
+    if (e != nullptr && e->origin != "built-in")
+      std::fprintf(out, "From the plugin `%s`.\n\n", e->origin.c_str());
     Table(out, t.table);
   }
   std::fprintf(out,

@@ -135,7 +135,9 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   ctl["type"] = s.controller.type;
   if (!s.controller.mode.empty()) ctl["mode"] = s.controller.mode;
   ctl["preset"] = s.controller.preset;
-  for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.config, T))
+  const ControllerEntry* entry = FindController(s.controller.type);
+  if (entry->origin != "built-in") ctl["plugin"] = entry->origin;
+  for (const auto& [k, v] : entry->derived(s.controller.config, T))
     std::visit([&, key = k](auto x) { ctl[key] = x; }, v);
   m["controller"] = ctl;
   ordered_json windows;

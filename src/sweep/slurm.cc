@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "control/plugin_loader.h"
 #include "core/errors.h"
 #include "record/result_folder.h"
 
@@ -58,6 +59,10 @@ SlurmScripts WriteSlurmScripts(const SweepFolder& f, int n, const SlurmOptions& 
   a += "# One task of the sweep per array element. A worker that crashes is recorded as the\n"
        "# task's outcome, as the local backend does.\n";
   a += "FB=" + Quote(opt.exe) + "\nDIR=" + Quote(root) + "\n";
+  // The plugins this sweep was expanded with, for the workers (control/plugin_loader.h).
+  std::string plugins;
+  for (const std::string& p : LoadedPlugins()) plugins += (plugins.empty() ? "" : ":") + p;
+  if (!plugins.empty()) a += "export FORCEBENCH_PLUGINS=" + Quote(plugins) + "\n";
   a += "\"$FB\" sweep \"$DIR\" --run-task \"$SLURM_ARRAY_TASK_ID\"\nrc=$?\n";
   a += "if [ \"$rc\" -ne 0 ]; then\n"
        "  \"$FB\" sweep \"$DIR\" --record-crash \"$SLURM_ARRAY_TASK_ID\" --exit-status \"$rc\"\n"
@@ -65,6 +70,7 @@ SlurmScripts WriteSlurmScripts(const SweepFolder& f, int n, const SlurmOptions& 
   std::string c = Header(job + "-collect", opt);
   c += "#SBATCH --ntasks=1\n#SBATCH --time=" + opt.time + "\n#SBATCH --mem=" + opt.mem + "\n";
   c += "#SBATCH --output=" + dir + "/logs/collect.out\n#SBATCH --chdir=" + root + "\n";
+  if (!plugins.empty()) c += "export FORCEBENCH_PLUGINS=" + Quote(plugins) + "\n";
   c += "exec " + Quote(opt.exe) + " sweep " + Quote(root) + " --collect\n";
   SlurmScripts s{dir + "/array.sh", dir + "/collect.sh"};
   WriteFileAtomic(s.array, a);

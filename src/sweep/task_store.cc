@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "control/plugin_loader.h"
 #include "core/errors.h"
 #include "record/result_folder.h"
 #include "runner/run.h"
@@ -116,7 +117,13 @@ SweepTask ReadTask(const SweepFolder& f, int index) {
 }
 
 const std::string& BinaryFingerprint() {
-  static const std::string fp = HexId(Fnv1a64Words(ReadText("/proc/self/exe")));
+  // The binary and the plugins it has loaded (loaded before any command runs): a rebuilt
+  // plugin makes the tasks run again, as a rebuilt binary does.
+  static const std::string fp = [] {
+    std::string bytes = ReadText("/proc/self/exe");
+    for (const std::string& p : LoadedPlugins()) bytes += p + "\n" + ReadText(p);
+    return HexId(Fnv1a64Words(bytes));
+  }();
   return fp;
 }
 
