@@ -15,7 +15,8 @@
 // pointer.
 #pragma once
 
-#include "core/errors.h"        // InputError, exit codes
-#include "runner/run.h"         // Prepare, Simulate, WriteResult, RunResult
-#include "runner/schema.h"      // LoadScenarioFile, LoadScenarioJson with the shipped schema
-#include "scenario/scenario.h"  // Scenario, Override, ParseOverride
+#include "control/plugin_loader.h"  // LoadPlugins: controllers from plugins (.so)
+#include "core/errors.h"            // InputError, exit codes
+#include "runner/run.h"             // Prepare, Simulate, WriteResult, RunResult
+#include "runner/schema.h"          // LoadScenarioFile, LoadScenarioJson with the shipped schema
+#include "scenario/scenario.h"      // Scenario, Override, ParseOverride
