@@ -21,7 +21,7 @@ for s in "${suites[@]}"; do
   "$fb" run "scenarios/$s/" --out "$out/results" -q >"$out/report/$s-summary.txt" || rc=$?
   if [ "$rc" -eq 2 ]; then exit 2; fi
 done
-echo "gate: 45 runs in $(( $(date +%s) - t0 )) s"
+echo "gate: 54 runs in $(( $(date +%s) - t0 )) s"
 
 # The plots are for the reviewer, not part of the verdict: skipped without matplotlib. Debian's
 # python3 (which has python3-matplotlib) even when another python3 comes first on PATH.

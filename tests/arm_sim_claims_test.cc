@@ -37,15 +37,15 @@ TEST_F(ArmSim, EveryRunCompletesWithoutMujocoWarnings) {
     EXPECT_EQ(test::MujocoWarningCount(r), 0) << name;
     EXPECT_EQ(r.metrics["stability"]["verdict"], "settled") << name;
   }
-  EXPECT_EQ(runs_->size(), 30u);
+  EXPECT_EQ(runs_->size(), 36u);
   EXPECT_TRUE(warnings_->empty());
 }
 
-// 66 claims: the slider suite's 36 on the arm, and per run (15) the arm's overshoot within
-// 2 points + 10 % and its tracking RMSE within 15 % + 0.005 N of the slider's.
+// 72 claims: the slider suite's 36 on the arm, and per run (18, PI's included) the arm's overshoot
+// within 2 points + 10 % and its tracking RMSE within 15 % + 0.005 N of the slider's.
 TEST_F(ArmSim, ClaimsFileHolds) {
   const auto rows = test::ExpectClaimsHold("scenarios/arm-sim/claims.json", test::ToRunSet(*runs_));
-  EXPECT_EQ(rows.size(), 66u);
+  EXPECT_EQ(rows.size(), 72u);
   for (const auto& r : rows) EXPECT_EQ(r.verdict, gate::Verdict::kPass) << r.id;
 }
 

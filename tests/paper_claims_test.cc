@@ -29,7 +29,7 @@ TEST_F(PaperSim, EveryRunCompletes) {
     // error follows the surface beyond the settling band.
     EXPECT_EQ(r.metrics["stability"]["verdict"], "settled") << name;
   }
-  EXPECT_EQ(runs_->size(), 15u);
+  EXPECT_EQ(runs_->size(), 18u);  // five controllers of the paper and PI on 3 surfaces
 }
 
 // 36 claims: 3 (claim 1) + 12 (2) + 4 (3) + 5 (4) + 12 (5), none expected to fail.

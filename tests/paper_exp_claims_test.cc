@@ -28,8 +28,8 @@ TEST(PaperExp, SuiteReproducesTheExperimentClaims) {
     runs.insert(r.begin(), r.end());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("15 runs of 35 s in %.1f s wall\n", wall);
-  ASSERT_EQ(runs.size(), 15u);
+  std::printf("18 runs of 35 s in %.1f s wall\n", wall);
+  ASSERT_EQ(runs.size(), 18u);  // the paper's five controllers and PI on 3 supports
   for (const auto& [name, r] : runs) {
     EXPECT_EQ(r.outcome, Outcome::kCompleted) << name;
     EXPECT_EQ(test::MujocoWarningCount(r), 0) << name;
