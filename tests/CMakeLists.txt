@@ -26,6 +26,16 @@ foreach(src ${test_srcs})
   endif()
 endforeach()
 
+# The example plugin built in this tree (against the build-tree targets) for plugin_load_test.
+add_library(fb_example_plugin MODULE ${CMAKE_SOURCE_DIR}/examples/plugin_controller/vd_admittance.cc)
+target_link_libraries(fb_example_plugin PRIVATE fb_plugin)
+set_target_properties(fb_example_plugin PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                   VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(fb_example_plugin PRIVATE ${FB_WARNINGS})
+target_compile_definitions(plugin_load_test
+                           PRIVATE FB_EXAMPLE_PLUGIN="$<TARGET_FILE:fb_example_plugin>")
+add_dependencies(plugin_load_test fb_example_plugin)
+
 # The fuzz corpus replays through the same entry function as the libFuzzer target.
 # The bad-input suite can write its inputs as fuzz seeds (FORCEBENCH_FUZZ_SEEDS=dir).
 target_sources(fuzz_corpus_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
