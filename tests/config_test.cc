@@ -70,7 +70,7 @@ TEST(Config, EveryRegisteredSectionIsWellDeclared) {
                                          &s.sensor,  &s.metrics, &s.outputs};
   for (const auto* list : {&s.plants, &s.workpieces, &s.controllers})
     for (const SectionType& t : *list) all.push_back(&t);
-  EXPECT_EQ(all.size(), 6u + 2u + 2u + 3u);
+  EXPECT_EQ(all.size(), 6u + 2u + 2u + 4u);  // 4 controllers: hi, ahi, dahi, pi
   for (const SectionType* t : all) {
     std::set<std::string> keys;
     for (const ParamSpec& p : t->table) {

@@ -192,7 +192,8 @@ TEST(GateCli, PerturbedControlLoopFailsTheCommittedBaseline) {
   ASSERT_EQ(RunCli("run scenarios/paper-sim/plane.json -q --out " + dir + "/ok").exit_code, 0);
   auto r = RunCli("check " + dir + "/ok" + base + " --only 'sim-slider-plane-*'");
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_EQ(LastLine(r.out), "60 passed, 0 failed");  // 5 runs × (outcome + 11 metrics)
+  // 5 runs × (outcome + 11 metrics) and PI's outcome + 10 (it has no σ)
+  EXPECT_EQ(LastLine(r.out), "71 passed, 0 failed");
 
   ASSERT_EQ(RunCli("run scenarios/paper-sim/plane.json -q --set /sensor/delay_ticks=1 --out " +
                    dir + "/late")
@@ -201,16 +202,16 @@ TEST(GateCli, PerturbedControlLoopFailsTheCommittedBaseline) {
   r = RunCli("check " + dir + "/late" + base + " --only 'sim-slider-plane-*' --brief --junit " +
              dir + "/j.xml");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(LastLine(r.out), "52 passed, 8 failed");
+  EXPECT_EQ(LastLine(r.out), "63 passed, 8 failed");
   // AHI 0.05 winds up for one more tick: 57.48 % -> 70.89 % overshoot, allowed +0.5 points.
   const std::string row =
       RowOf(r.out, "sim-slider-plane-ahi-0.05", "/force_true/contact/overshoot_pct");
   for (const char* s : {" 57.4794 ", " 70.8874 ", " +13.41 ", " +0.5 ", " FAIL "})
     EXPECT_NE(row.find(s), std::string::npos) << s << " in: " << row;
-  EXPECT_EQ(JUnitCounts(dir + "/j.xml"), "60 8 0");
-  // The plane runs only were simulated; without --only the other ten are missing runs.
+  EXPECT_EQ(JUnitCounts(dir + "/j.xml"), "71 8 0");
+  // The plane runs only were simulated; without --only the other twelve are missing runs.
   r = RunCli("check " + dir + "/ok" + base + " --brief");
-  EXPECT_EQ(LastLine(r.out), "60 passed, 10 failed");
+  EXPECT_EQ(LastLine(r.out), "71 passed, 12 failed");
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ TEST(Run, DivergingRunEndsAsDivergedWithExitOne) {
 TEST(Run, VariantsShareTheBaseAndOverridesReachEveryVariant) {
   const auto r = test::RunCli("validate scenarios/paper-sim/plane.json --set /task/force_N=12");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 5) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 6) << r.out;  // 6 variants
   const auto p = test::RunCli(
       "validate scenarios/paper-sim/plane.json --only '*-ahi-0.05' --set /task/force_N=12 "
       "--print");
