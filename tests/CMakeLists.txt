@@ -26,6 +26,16 @@ foreach(src ${test_srcs})
   endif()
 endforeach()
 
+# The example plugin built in this tree (against the build-tree targets) for plugin_load_test.
+add_library(fb_example_plugin MODULE ${CMAKE_SOURCE_DIR}/examples/plugin_controller/vd_admittance.cc)
+target_link_libraries(fb_example_plugin PRIVATE fb_plugin)
+set_target_properties(fb_example_plugin PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                   VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(fb_example_plugin PRIVATE ${FB_WARNINGS})
+target_compile_definitions(plugin_load_test
+                           PRIVATE FB_EXAMPLE_PLUGIN="$<TARGET_FILE:fb_example_plugin>")
+add_dependencies(plugin_load_test fb_example_plugin)
+
 # The fuzz corpus replays through the same entry function as the libFuzzer target.
 # The bad-input suite can write its inputs as fuzz seeds (FORCEBENCH_FUZZ_SEEDS=dir).
 target_sources(fuzz_corpus_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
@@ -45,6 +55,14 @@ add_test(NAME install_and_use
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_and_use PROPERTIES TIMEOUT 600)
+
+# Out-of-tree controllers: examples/plugin_controller built against an install in a temporary
+# prefix, contract-checked, listed, run and swept with --plugin; the refused plugins of
+# tests/plugin/ each give their one-line error.
+add_test(NAME plugin_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_plugin.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
 
 # The regression gate forcebench runs on itself: the three suites against the committed
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "control/registry.h"
 #include "runner/schema.h"
 #include "scenario/preset_file.h"
 
@@ -55,6 +56,9 @@ void PrintScenarioReference(std::FILE* out) {
                "preset.\n\n");
   for (const SectionType& t : schema.controllers) {
     std::fprintf(out, "### `\"type\": \"%s\"` — %s\n\n", t.name.c_str(), t.summary.c_str());
+    const ControllerEntry* e = FindController(t.name);
+    if (e != nullptr && e->origin != "built-in")
+      std::fprintf(out, "From the plugin `%s`.\n\n", e->origin.c_str());
     Table(out, t.table);
   }
   std::fprintf(out,

@@ -142,7 +142,9 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
       sc[v.name] = {{"value", v.value}, {"factor", v.factor}, {"rule", v.rule}};
     ctl["preset_scaled"] = sc;
   }
-  for (const auto& [k, v] : FindController(s.controller.type)->derived(s.controller.config, T))
+  const ControllerEntry* entry = FindController(s.controller.type);
+  if (entry->origin != "built-in") ctl["plugin"] = entry->origin;
+  for (const auto& [k, v] : entry->derived(s.controller.config, T))
     std::visit([&, key = k](auto x) { ctl[key] = x; }, v);
   m["controller"] = ctl;
   ordered_json windows;
