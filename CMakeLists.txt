@@ -19,6 +19,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt 2.7 REQUIRED)  # forcebench tune (Debian libnlopt-cxx-dev)
 include(GNUInstallDirs)
 
 # Off-screen rendering is optional: without OSMesa forcebench builds and runs, and --frames
@@ -98,6 +99,7 @@ fb_module(record DEPS fb_core fb_metrics fb_plant nlohmann_json::nlohmann_json T
 fb_module(gate DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
 fb_module(sweep DEPS fb_core fb_scenario fb_runner)
+fb_module(tune DEPS fb_core fb_scenario fb_runner fb_sweep NLopt::nlopt Threads::Threads)
 target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                            FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
@@ -114,7 +116,7 @@ endif()
 
 # The library as one target: forcebench::forcebench (in the build tree, fb_library).
 add_library(fb_library INTERFACE)
-target_link_libraries(fb_library INTERFACE fb_runner fb_gate fb_sweep)
+target_link_libraries(fb_library INTERFACE fb_runner fb_gate fb_sweep fb_tune)
 set_target_properties(fb_library PROPERTIES EXPORT_NAME forcebench)
 if(FB_SANITIZE)
   # A program built against a sanitized package links the sanitizer runtimes too.
@@ -131,7 +133,7 @@ target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 # package (find_package(forcebench) -> forcebench::forcebench).
 install(TARGETS forcebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb_record fb_runner
-                fb_gate fb_sweep fb_library
+                fb_gate fb_sweep fb_tune fb_library
         EXPORT forcebenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
         FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "validation" EXCLUDE)

@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake git pkg-config
   libmujoco-dev libqhull-dev       # MuJoCo 2.2.2 (its CMake target names qhull's include dir)
   libeigen3-dev libcli11-dev nlohmann-json3-dev
+  libnlopt-cxx-dev                 # forcebench tune (NLopt)
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev liblodepng-dev    # off-screen rendering and PNG
   clang-format

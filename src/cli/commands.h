@@ -19,6 +19,7 @@ void AddBaselineCommand(CLI::App& app, int* exit_code);
 void AddCheckCommand(CLI::App& app, int* exit_code);
 void AddCompareCommand(CLI::App& app, int* exit_code);
 void AddSweepCommand(CLI::App& app, int* exit_code);
+void AddTuneCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
 // True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a

@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
     fb::AddCheckCommand(app, &exit_code);
     fb::AddCompareCommand(app, &exit_code);
     fb::AddSweepCommand(app, &exit_code);
+    fb::AddTuneCommand(app, &exit_code);
     rc = Run(app, argc, argv, exit_code);
   }
   // Output that did not arrive (a full disk, a closed pipe) is a failure, not a success.
