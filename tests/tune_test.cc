@@ -40,11 +40,21 @@ TEST(Tune, ReferenceMatchesTheCode) {
          "  build/forcebench tune --markdown > docs/tune-reference.md";
 }
 
+TEST(Tune, ShippedTuneFilesAreValid) {
+  for (const char* f : {"tape-exp", "tape-recip"}) {
+    const auto r =
+        test::RunCli("tune '" + test::SourceDir() + "/scenarios/tune/" + f + ".json' --dry-run");
+    ASSERT_EQ(r.exit_code, 0) << f << ": " << r.err;
+    EXPECT_NE(r.out.find(": 2 training and 1 validation runs, 2 parameters"), std::string::npos)
+        << r.out;
+  }
+}
+
 TEST(Tune, SmallProblemImprovesOnTheStartAndWritesAPreset) {
   const std::string dir = test::TempDir("tune-small");
   const auto r =
       test::RunCli("tune '" + test::SourceDir() + "/tests/data/tune/slider.json' -j 2 --out '" +
-                   dir + "' --preset '" + dir + "/copy.json'");
+                   dir + "' --write-preset '" + dir + "/copy.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // One progress line per batch: the start, six evaluations, the validation.
   EXPECT_NE(r.err.find("tune slider-exp: batch 0: the start"), std::string::npos) << r.err;

@@ -47,24 +47,28 @@ int DoTune(const TuneArgs& a) {
   }
   if (a.file.empty()) throw InputError("tune: give a tune file");
   const TuneSpec spec = LoadTuneFile(a.file);
-  if (a.dry_run) {
-    std::printf("%s: %zu parameters, %s, at most %d evaluations x %d starts; the file is valid\n",
-                a.file.c_str(), spec.parameters.size(), spec.algorithm.c_str(),
-                spec.max_evaluations, spec.starts);
-    return kExitOk;
-  }
   if (!a.preset.empty() && std::filesystem::is_directory(a.preset))
-    throw InputError("--preset: " + a.preset + " is a folder; give the preset file's path");
+    throw InputError("--write-preset: " + a.preset + " is a folder; give the preset file's path");
   TuneOptions opt;
   opt.out = a.out;
   opt.jobs = a.jobs;
   opt.quiet = a.quiet;
+  opt.check_only = a.dry_run;
   // SIGINT / SIGTERM: the running runs stop at their next tick boundary, no further batch
   // starts and nothing final is written; a second signal kills the workers at once. The same
   // command again reuses every finished run.
   InstallStopHandlers(&KillPoolWorkers);
   opt.stop = &StopRequested();
   const TuneOutcome o = RunTune(spec, opt);
+  if (a.dry_run) {
+    std::printf(
+        "%s: %d training and %d validation runs, %zu parameters (%s), %s, at most %d "
+        "evaluations x %d starts; every run and the start and both corners of the bounds "
+        "validated\n",
+        a.file.c_str(), o.training_runs, o.validation_runs, spec.parameters.size(),
+        Values(spec, o.start).c_str(), spec.algorithm.c_str(), spec.max_evaluations, spec.starts);
+    return kExitOk;
+  }
   if (o.stopped) {
     std::fprintf(stderr,
                  "forcebench: tune %s interrupted by %s after %d evaluations: no tune.json and no "
@@ -108,8 +112,9 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("tune", a->file, "a tune file (forcebench tune --markdown lists its keys)");
   cmd->add_option("-j,--jobs", a->jobs, "worker processes")->capture_default_str();
   cmd->add_option("--out", a->out, "folder that receives <name>/")->capture_default_str();
-  cmd->add_option("--preset", a->preset, "also write the resulting preset file to this path");
-  cmd->add_flag("--dry-run", a->dry_run, "check the tune file, run nothing");
+  cmd->add_option("--write-preset", a->preset, "also write the resulting preset file to this path");
+  cmd->add_flag("--dry-run", a->dry_run,
+                "check the tune file, its runs and its bounds; run nothing");
   cmd->add_flag("--markdown", a->markdown, "print the tune-file reference (Markdown)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress lines and no table");
   cmd->callback([a, exit_code] { *exit_code = DoTune(*a); });

@@ -445,6 +445,12 @@ TuneOutcome RunTune(const TuneSpec& spec, const TuneOptions& opt) {
 
   if (opt.out.empty()) throw InputError("--out: the output folder name is empty");
   const SweepFolder f{opt.out + "/" + spec.name};
+  TuneOutcome out;
+  out.folder = f.root;
+  out.start = x0;
+  out.training_runs = static_cast<int>(train.size());
+  out.validation_runs = static_cast<int>(valid.size());
+  if (opt.check_only) return out;
   std::error_code ec;
   fs::create_directories(f.Path("logs"), ec);
   fs::create_directories(f.Runs(), ec);
@@ -452,9 +458,6 @@ TuneOutcome RunTune(const TuneSpec& spec, const TuneOptions& opt) {
   // A result of an earlier tuning must not stand beside this one's evaluations.
   for (const char* stale : {"tune.json", "preset.json"}) fs::remove(f.Path(stale), ec);
 
-  TuneOutcome out;
-  out.folder = f.root;
-  out.start = x0;
   std::string csv = "evaluation,start,batch";
   for (const TuneParameter& p : spec.parameters) csv += "," + p.name;
   csv += ",objective,failed_runs";

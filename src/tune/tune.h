@@ -24,6 +24,7 @@ struct TuneOptions {
   // When it becomes true (core/stop_signal.h) the running runs stop at their next tick, no
   // further batch starts and nothing final (tune.json, preset.json) is written.
   const std::atomic<bool>* stop = nullptr;
+  bool check_only = false;  // set the problem up and check it, run nothing
 };
 
 struct TuneSetResult {
@@ -40,6 +41,7 @@ struct TuneOutcome {
   bool has_validation = false;
   TuneSetResult valid_start, valid_best;
   std::string folder;  // OUT/<name>
+  int training_runs = 0, validation_runs = 0;
   double wall_s = 0;
 };
 
