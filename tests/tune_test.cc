@@ -120,6 +120,32 @@ TEST(Tune, SameEvaluationsWithOneOrTwoWorkersAndOnARerun) {
   EXPECT_EQ(csv, test::ReadFile(dir + "/j1/two/evaluations.csv"));
 }
 
+// The tape problem at the suite's 50 s: its first batch (two tape runs) takes several seconds
+// of wall time; SIGINT comes after 2.5 s.
+TEST(Tune, SigintStopsWithOneLineAndNothingFinal) {
+  const std::string dir = test::TempDir("tune-int");
+  json j = json::parse(test::ReadFile(test::SourceDir() + "/scenarios/tune/tape-exp.json"));
+  for (const char* set : {"training", "validation"})
+    for (json& r : j[set])
+      r["file"] = test::SourceDir() + "/scenarios/paper-exp/" +
+                  fs::path(r["file"].get<std::string>()).filename().string();
+  j["set"] = json::object();
+  const std::string f = Write(dir, "tape", j);
+  const auto r = test::RunCli("tune '" + f + "' -j 2 -q --out '" + dir + "'",
+                              "timeout --preserve-status -s INT 2.5");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("forcebench: tune tape-exp interrupted by SIGINT after 0 evaluations: no "
+                       "tune.json and no preset written"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/tape-exp/tune.json"));
+  EXPECT_FALSE(fs::exists(dir + "/tape-exp/preset.json"));
+  for (const auto& e : fs::directory_iterator(dir + "/tape-exp/runs"))
+    EXPECT_FALSE(fs::exists(e.path() / "metrics.json")) << e.path();
+  fs::remove_all(dir);
+}
+
 TEST(Tune, BadTuneFilesGetOneLineNamingFileAndKey) {
   const std::string dir = test::TempDir("tune-bad");
   struct Case {

@@ -46,6 +46,11 @@ int DoTune(const TuneArgs& a) {
     return kExitOk;
   }
   if (a.file.empty()) throw InputError("tune: give a tune file");
+  // SIGINT / SIGTERM: the running runs stop at their next tick boundary, no further batch
+  // starts and nothing final is written; a second signal kills the workers at once. The same
+  // command again reuses every finished run. Installed before loading, so that a signal during
+  // the set-up still gives the one line.
+  InstallStopHandlers(&KillPoolWorkers);
   const TuneSpec spec = LoadTuneFile(a.file);
   if (!a.preset.empty() && std::filesystem::is_directory(a.preset))
     throw InputError("--write-preset: " + a.preset + " is a folder; give the preset file's path");
@@ -54,10 +59,6 @@ int DoTune(const TuneArgs& a) {
   opt.jobs = a.jobs;
   opt.quiet = a.quiet;
   opt.check_only = a.dry_run;
-  // SIGINT / SIGTERM: the running runs stop at their next tick boundary, no further batch
-  // starts and nothing final is written; a second signal kills the workers at once. The same
-  // command again reuses every finished run.
-  InstallStopHandlers(&KillPoolWorkers);
   opt.stop = &StopRequested();
   const TuneOutcome o = RunTune(spec, opt);
   if (a.dry_run) {

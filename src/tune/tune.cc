@@ -451,6 +451,10 @@ TuneOutcome RunTune(const TuneSpec& spec, const TuneOptions& opt) {
   out.training_runs = static_cast<int>(train.size());
   out.validation_runs = static_cast<int>(valid.size());
   if (opt.check_only) return out;
+  if (opt.stop != nullptr && opt.stop->load()) {
+    out.stopped = true;  // a signal during the set-up
+    return out;
+  }
   std::error_code ec;
   fs::create_directories(f.Path("logs"), ec);
   fs::create_directories(f.Runs(), ec);
