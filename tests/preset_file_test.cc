@@ -140,7 +140,11 @@ TEST(PresetFiles, ByNameOnTheSearchPath) {
   const Scenario shadow = LoadText(With(kDahiExp, "PRESET", "paper-sim"), "m").at(0);
   EXPECT_EQ(Dahi(shadow).alpha_per_N, 0.4);
   const PresetListing l = ListPresets(DefaultSchema().controllers);
-  ASSERT_EQ(l.presets.size(), 10u);
+  // The two of dir, then every shipped preset file (the paper's eight and the tuned ones).
+  std::size_t shipped_files = 0;
+  for (const auto& e : fs::directory_iterator(test::SourceDir() + "/scenarios/presets"))
+    shipped_files += e.path().extension() == ".json";
+  ASSERT_EQ(l.presets.size(), 2 + shipped_files);
   EXPECT_EQ(l.presets[0].source, dir + "/mine.json");
   int shadowed = 0;
   for (std::size_t i = 0; i < l.presets.size(); ++i)

@@ -67,7 +67,7 @@ TEST(Tune, SmallProblemImprovesOnTheStartAndWritesAPreset) {
   EXPECT_LT(j1, 0.5 * j0) << "six evaluations should halve J";
   EXPECT_EQ(t["evaluations"], 7);  // the start, then max_evaluations
   const double a0 = t["start"]["alpha_per_N"], a1 = t["result"]["alpha_per_N"];
-  EXPECT_DOUBLE_EQ(a0, 0.2);  // paper-sim's exp preset
+  EXPECT_DOUBLE_EQ(a0, 0.2);  // the tune file's start: paper-sim's alpha for 30 N, unscaled
   EXPECT_GT(a1, a0);          // a larger alpha keeps sigma small while the force rises
   // The validation set (the slope) was never seen by the optimiser and improves too here.
   const double v0 = t["validation"]["start"]["objective"],
@@ -77,13 +77,15 @@ TEST(Tune, SmallProblemImprovesOnTheStartAndWritesAPreset) {
   EXPECT_EQ(ov["outcome"], "completed");
   EXPECT_LT(ov["/force_true/contact/overshoot_pct"].get<double>(), 10.0);
 
-  // The preset file: the format scenarios name, the tuned value and the rest of paper-sim's.
+  // The preset file: the format scenarios name, the tuned value and the rest of paper-sim's
+  // (as scaled to the training runs' f_d).
   const json p = json::parse(test::ReadFile(dir + "/slider-exp/preset.json"));
   EXPECT_EQ(p["name"], "slider-exp");
   EXPECT_EQ(p["controller"], "dahi");
   EXPECT_EQ(p["mode"], "exp");
   EXPECT_DOUBLE_EQ(p["values"]["alpha_per_N"].get<double>(), a1);
-  EXPECT_DOUBLE_EQ(p["values"]["beta_s_per_N"].get<double>(), 0.03);
+  // paper-sim's beta (0.03/N at 30 N) as the preset scales it to 20 N.
+  EXPECT_DOUBLE_EQ(p["values"]["beta_s_per_N"].get<double>(), 0.045);
   EXPECT_DOUBLE_EQ(p["values"]["sigma_max"].get<double>(), 0.05);
   EXPECT_DOUBLE_EQ(p["values"]["b_d_N_s_per_m"].get<double>(), 200.0);
   EXPECT_NE(p["derivation"].get<std::string>().find("LN_SBPLX"), std::string::npos);
@@ -121,7 +123,8 @@ TEST(Tune, SameEvaluationsWithOneOrTwoWorkersAndOnARerun) {
 }
 
 // The tape problem at the suite's 50 s: its first batch (two tape runs) takes several seconds
-// of wall time; SIGINT comes after 2.5 s.
+// of wall time; SIGINT comes after 2.5 s, to the tune process alone (--foreground: not its
+// process group, whose workers the pool stops itself).
 TEST(Tune, SigintStopsWithOneLineAndNothingFinal) {
   const std::string dir = test::TempDir("tune-int");
   json j = json::parse(test::ReadFile(test::SourceDir() + "/scenarios/tune/tape-exp.json"));
@@ -132,7 +135,7 @@ TEST(Tune, SigintStopsWithOneLineAndNothingFinal) {
   j["set"] = json::object();
   const std::string f = Write(dir, "tape", j);
   const auto r = test::RunCli("tune '" + f + "' -j 2 -q --out '" + dir + "'",
-                              "timeout --preserve-status -s INT 2.5");
+                              "timeout --foreground --preserve-status -s INT 2.5");
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("forcebench: tune tape-exp interrupted by SIGINT after 0 evaluations: no "
@@ -165,7 +168,7 @@ TEST(Tune, BadTuneFilesGetOneLineNamingFileAndKey) {
       {{{"parameters", {{{"name", "gain"}, {"low", 1}, {"high", 2}}}}},
        ": /parameters/0/name: \"gain\" is not one of"},
       {{{"parameters", {{{"name", "alpha_per_N"}, {"low", 0.5}, {"high", 2}}}}},
-       ": /parameters/0: the start 0.2 (from run sim-slider-plane-dahi-exp) lies outside"},
+       ": /parameters/0: the start 0.3 (from run sim-slider-plane-dahi-exp) lies outside"},
       {{{"objective", {{"terms", json::array()}}}}, ": /objective: needs at least one term"},
       {{{"objective", {{"limits", {{{"metric", "/x"}, {"max", 1}, {"min", 0}}}}}}},
        ": /objective/limits/0: needs exactly one of max, min"},

@@ -111,6 +111,7 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
       "worker processes; report start and result on the validation runs; write OUT/<name>/ "
       "(evaluations.csv, tune.json, preset.json)");
   cmd->add_option("tune", a->file, "a tune file (forcebench tune --markdown lists its keys)");
+  AddPresetsOption(cmd);
   cmd->add_option("-j,--jobs", a->jobs, "worker processes")->capture_default_str();
   cmd->add_option("--out", a->out, "folder that receives <name>/")->capture_default_str();
   cmd->add_option("--write-preset", a->preset, "also write the resulting preset file to this path");
