@@ -62,8 +62,8 @@ TEST(Tune, SmallProblemImprovesOnTheStartAndWritesAPreset) {
   EXPECT_NE(r.err.find("tune slider-exp: validation"), std::string::npos) << r.err;
   const json t = json::parse(test::ReadFile(dir + "/slider-exp/tune.json"));
   const double j0 = t["training"]["start"]["objective"], j1 = t["training"]["result"]["objective"];
-  // paper-sim's alpha at 20 N overshoots about 23 %: J = RMSE + 0.1 overshoot is about 2.3.
-  EXPECT_NEAR(j0, 2.33, 0.05);
+  // paper-sim's 30 N alpha at 20 N overshoots about 23 %: J = RMSE + 0.1 overshoot is about 2.3.
+  EXPECT_NEAR(j0, 2.31, 0.05);
   EXPECT_LT(j1, 0.5 * j0) << "six evaluations should halve J";
   EXPECT_EQ(t["evaluations"], 7);  // the start, then max_evaluations
   const double a0 = t["start"]["alpha_per_N"], a1 = t["result"]["alpha_per_N"];
