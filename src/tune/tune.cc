@@ -553,35 +553,43 @@ TuneOutcome RunTune(const TuneSpec& spec, const TuneOptions& opt) {
 
   int batch = 0;
   bool stopped = false;
-  for (;;) {
-    std::vector<int> ks;
-    std::vector<std::vector<double>> xs;
-    for (int k = 0; k < K; ++k)
-      if (ls.Pending(k)) {
-        ks.push_back(k);
-        xs.push_back(to_x(ls.Candidate(k)));
+  // An error while the optimisers wait (a result folder that cannot be written) must not leave
+  // their threads unjoined.
+  try {
+    for (;;) {
+      std::vector<int> ks;
+      std::vector<std::vector<double>> xs;
+      for (int k = 0; k < K; ++k)
+        if (ls.Pending(k)) {
+          ks.push_back(k);
+          xs.push_back(to_x(ls.Candidate(k)));
+        }
+      if (ks.empty()) break;
+      ++batch;
+      if (!EvaluateBatch(spec, opt, f, train, xs, &ev)) {
+        stopped = true;
+        break;
       }
-    if (ks.empty()) break;
-    ++batch;
-    if (!EvaluateBatch(spec, opt, f, train, xs, &ev)) {
-      stopped = true;
-      break;
-    }
-    double batch_best = ev[0].objective;
-    for (size_t c = 0; c < ks.size(); ++c) {
-      log_row(ev[c], ks[c], batch);
-      batch_best = std::min(batch_best, ev[c].objective);
-      if (ev[c].objective < best_eval.objective) {
-        best_eval = ev[c];
-        best_start = ks[c];
+      double batch_best = ev[0].objective;
+      for (size_t c = 0; c < ks.size(); ++c) {
+        log_row(ev[c], ks[c], batch);
+        batch_best = std::min(batch_best, ev[c].objective);
+        if (ev[c].objective < best_eval.objective) {
+          best_eval = ev[c];
+          best_start = ks[c];
+        }
       }
+      WriteFileAtomic(f.Path("evaluations.csv"), csv);
+      progress("batch " + std::to_string(batch) + ": " + std::to_string(ks.size()) +
+               " candidates, best of batch J = " + Short(batch_best) +
+               "; best so far J = " + Short(best_eval.objective) + " (" +
+               ValuesText(spec, best_eval.x) + "), start J = " + Short(start_eval.objective));
+      for (size_t c = 0; c < ks.size(); ++c) ls.Resume(ks[c], ev[c].objective);
     }
-    WriteFileAtomic(f.Path("evaluations.csv"), csv);
-    progress("batch " + std::to_string(batch) + ": " + std::to_string(ks.size()) +
-             " candidates, best of batch J = " + Short(batch_best) +
-             "; best so far J = " + Short(best_eval.objective) + " (" +
-             ValuesText(spec, best_eval.x) + "), start J = " + Short(start_eval.objective));
-    for (size_t c = 0; c < ks.size(); ++c) ls.Resume(ks[c], ev[c].objective);
+  } catch (...) {
+    ls.Abort();
+    for (std::thread& t : threads) t.join();
+    throw;
   }
   if (stopped) ls.Abort();
   for (std::thread& t : threads) t.join();
