@@ -101,14 +101,36 @@ fb_module(sweep DEPS fb_core fb_scenario fb_runner)
 target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                            FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
+# Rendering is a module opened only when a run renders (record/render_module.h): OSMesa and its
+# libLLVM cost ~55 MB of resident memory once mapped, so nothing else links them. The module is
+# built beside the forcebench executable and installed into the library folder; it holds the
+# pure helpers it needs and calls the program's MuJoCo error guard through its Host table.
+target_link_libraries(fb_record PUBLIC mujoco::mujoco ${CMAKE_DL_LIBS})
+target_compile_definitions(fb_record PRIVATE FB_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 if(FB_HAVE_RENDER)
   file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/record/render/*.cc)
-  target_sources(fb_record PRIVATE ${render_srcs})
-  target_include_directories(fb_record PRIVATE ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
-  target_link_libraries(fb_record PUBLIC mujoco::mujoco ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY})
+  add_library(fb_render MODULE ${render_srcs}
+              ${CMAKE_SOURCE_DIR}/src/record/frame_settings.cc
+              ${CMAKE_SOURCE_DIR}/src/record/state_snapshot.cc
+              ${CMAKE_SOURCE_DIR}/src/metrics/key_moments.cc ${CMAKE_SOURCE_DIR}/src/core/text.cc)
+  set_target_properties(fb_render PROPERTIES OUTPUT_NAME forcebench_render
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(fb_render PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated
+                                               ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
+  target_link_libraries(fb_render PRIVATE mujoco::mujoco ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY}
+                                          Threads::Threads)
+  target_compile_options(fb_render PRIVATE ${FB_WARNINGS})
+  if(NOT FB_SANITIZE AND NOT FB_FUZZ)
+    target_link_options(fb_render PRIVATE -Wl,--no-undefined)  # every symbol resolved at build
+  endif()
+  add_dependencies(fb_record fb_render)
   target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=1)
+  target_compile_definitions(
+    fb_record PRIVATE FB_RENDER_MODULE_BUILD="$<TARGET_FILE:fb_render>"
+                      FB_RENDER_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/libforcebench_render.so")
+  install(TARGETS fb_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 else()
-  target_link_libraries(fb_record PUBLIC mujoco::mujoco)
   target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=0)
 endif()
 

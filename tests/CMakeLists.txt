@@ -18,6 +18,10 @@ foreach(src ${test_srcs})
   target_compile_definitions(${name} PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              FB_CLI_PATH="$<TARGET_FILE:forcebench>")
   add_dependencies(${name} forcebench)
+  if(FB_HAVE_RENDER)  # support/image.h decodes the PNGs the rendering module writes
+    target_link_libraries(${name} PRIVATE ${LODEPNG_LIBRARY})
+    target_include_directories(${name} PRIVATE ${LODEPNG_INCLUDE_DIR})
+  endif()
   if(name IN_LIST FB_WHOLE_BINARY_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT 900)

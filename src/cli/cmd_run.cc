@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/stop_signal.h"
 #include "record/output_check.h"
+#include "record/outputs.h"
 #include "record/renderer.h"
 #include "runner/run.h"
 
@@ -53,11 +54,14 @@ int DoRun(const RunArgs& a) {
   const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
   std::vector<PreparedRun> prepared = PrepareAll(all);
   CheckOutputs(a, prepared);
-  // A build without rendering says so once, not once a run.
-  if (!RenderingAvailable() && !a.no_key_frames && !a.quiet)
-    std::fprintf(stderr,
-                 "forcebench: this build has no off-screen rendering (OSMesa): no key frames "
-                 "are written\n");
+  // A build without rendering (or without its module) says so once, not once a run. Only a
+  // run that renders opens the module.
+  bool key_frames = false;
+  for (const PreparedRun& p : prepared)
+    key_frames = key_frames || p.scenario().outputs.As<OutputParams>().key_frames;
+  if (key_frames && !a.no_key_frames && !a.quiet && !RenderingAvailable())
+    std::fprintf(stderr, "forcebench: %s: no key frames are written\n",
+                 RenderingUnavailableReason().c_str());
   const bool tty = isatty(fileno(stderr));
   std::vector<SummaryRow> rows;
   int rc = kExitOk;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <new>
 #include <string>
 
@@ -76,12 +77,16 @@ int Run(CLI::App& app, int argc, char** argv, const int& exit_code) {
   }
 }
 
-// "forcebench 0.x.y (MuJoCo 2.2.2, rendering: OSMesa)": what this binary can do.
+// "forcebench 0.x.y (MuJoCo 2.2.2, rendering: OSMesa)": what this binary can do. Called only
+// for --version: it opens the rendering module to tell (a build with rendering whose module
+// cannot be opened says "rendering: none (why)").
 std::string VersionText() {
   const int v = mj_version();
+  const bool can = fb::RenderingAvailable();
   return std::string("forcebench ") + fb::kVersion + " (MuJoCo " + std::to_string(v / 100) + "." +
          std::to_string(v / 10 % 10) + "." + std::to_string(v % 10) +
-         ", rendering: " + (fb::RenderingAvailable() ? "OSMesa" : "none") + ")";
+         ", rendering: " + (can ? "OSMesa" : "none") +
+         (!can && FB_HAVE_RENDER ? " (" + fb::RenderingUnavailableReason() + ")" : "") + ")";
 }
 
 }  // namespace
@@ -93,7 +98,8 @@ int main(int argc, char** argv) {
     CLI::App app{
         "forcebench: reproducible benchmarks of robot contact force-tracking controllers.\n"
         "Exit codes: 0 ok, 1 a run diverged or a check failed, 2 bad input."};
-    app.set_version_flag("--version", VersionText(), "print the version and what this build has");
+    app.set_version_flag("--version", std::function<std::string()>(VersionText),
+                         "print the version and what this build has");
     app.require_subcommand(1);
     int exit_code = fb::kExitOk;
     fb::AddRunCommand(app, &exit_code);

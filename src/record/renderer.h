@@ -2,8 +2,11 @@
 // the plant's MuJoCo model, PNG encoding on a worker thread, a contact sheet and an optional
 // MP4 assembled by ffmpeg. Rendering reads the simulation state and never changes it.
 //
-// Optional at build time (FB_HAVE_RENDER): without OSMesa and lodepng the FrameRecorder
-// constructor throws an InputError that says so, and everything else still builds and runs.
+// The rendering itself lives in a module, libforcebench_render.so (record/render_module.h),
+// opened on the first call that renders, so a run without frames or key frames never maps
+// OSMesa. Optional at build time (FB_HAVE_RENDER): without OSMesa and lodepng, or when the
+// module cannot be opened, the FrameRecorder constructor throws an InputError that says why,
+// and everything else still builds and runs.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -18,8 +21,12 @@
 
 namespace fb {
 
-// True when this build can render (OSMesa and lodepng were found at build time).
+// True when this process can render: the build has rendering and its module opens (the first
+// call opens it: about 55 MB of resident memory from then on). Thread-safe.
 bool RenderingAvailable();
+// Why it cannot, in one sentence ("" when it can), e.g. "this build has no off-screen
+// rendering (OSMesa)" or "the rendering module cannot be loaded: <file>: <loader's message>".
+std::string RenderingUnavailableReason();
 
 // What to render; the scenario's /outputs/frames_* rows.
 struct FrameSettings {
@@ -84,7 +91,8 @@ class FrameRecorder {
   // frames_dir, removing frames left there by an earlier run. Throws InputError, naming the
   // scenario path (/outputs/frames_camera, /outputs/frames_width_px, ...) or the folder, for:
   // an unknown camera, a frame larger than the off-screen buffer, a rate above one frame per
-  // tick, a folder that cannot be written, and a build without rendering.
+  // tick, a folder that cannot be written, a build without rendering and a rendering module
+  // that cannot be opened.
   // model_name names the model in messages; ticks is the run length (for the contact sheet).
   FrameRecorder(const mjModel* m, std::string model_name, const FrameSettings& settings,
                 double period_s, Tick ticks, std::string frames_dir);

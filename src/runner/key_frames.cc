@@ -44,7 +44,7 @@ void RenderRunKeyFrames(const Scenario& s, const std::string& controller_label, 
                         const KeyMomentStates& km, RunResult* r) {
   if (!RenderingAvailable()) {
     r->key_frames_status = "unavailable";
-    r->key_frames_reason = "this build has no off-screen rendering (OSMesa)";
+    r->key_frames_reason = RenderingUnavailableReason();
     return;
   }
   std::vector<KeyFrameSource> sources;

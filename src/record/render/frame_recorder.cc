@@ -1,5 +1,6 @@
-// FrameRecorder with OSMesa: validation, the frame schedule, the overlay text, the contact
-// sheet. Rendering happens on the calling (simulation) thread, encoding in the EncodePool.
+// The rendering module's FrameRecorder (OSMesa): validation, the frame schedule, the overlay
+// text, the contact sheet. Rendering happens on the calling (simulation) thread, encoding in the
+// EncodePool.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,10 +11,11 @@
 
 #include "core/errors.h"
 #include "record/render/render_internal.h"
+#include "record/render_module.h"
 #include "record/renderer.h"
 #include "record/result_folder.h"
 
-namespace fb {
+namespace fb::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -46,32 +48,24 @@ void PrepareFolder(const std::string& dir) {
   }
 }
 
-}  // namespace
-
-bool RenderingAvailable() { return true; }
-
-std::vector<unsigned char> EncodePngFast(const unsigned char* rgb, int width, int height) {
-  return render::EncodePng(rgb, width, height);
-}
-
-class FrameRecorder::Impl {
+class OsmesaRecorder final : public Recorder {
  public:
-  Impl(const mjModel* m, std::string model_name, const FrameSettings& s, double period_s,
-       Tick ticks, std::string dir)
+  OsmesaRecorder(const mjModel* m, std::string model_name, const FrameSettings& s, double period_s,
+                 Tick ticks, std::string dir)
       : s_(s), period_s_(period_s), dir_(std::move(dir)), t0_(Clock::now()) {
     CheckFrameSettings(m, model_name, s, period_s);
     const int cam = FrameCameraId(m, model_name, s.camera);
     PrepareFolder(dir_);
-    gl_ = std::make_unique<render::GlScene>(m, cam, s.width_px, s.height_px, s.contact_forces);
-    pool_ = std::make_unique<render::EncodePool>(s.width_px, s.height_px, kQueueFrames,
-                                                 std::max(1, s.encoder_threads), dir_);
+    gl_ = std::make_unique<GlScene>(m, cam, s.width_px, s.height_px, s.contact_forces);
+    pool_ = std::make_unique<EncodePool>(s.width_px, s.height_px, kQueueFrames,
+                                         std::max(1, s.encoder_threads), dir_);
     rgb_scratch_.assign(static_cast<std::size_t>(3) * s.width_px * s.height_px, 0);
     PlanSheet(FramesIn(ticks, s.fps, period_s));
   }
 
-  bool Due(Tick k) const { return k == FrameTick(next_, s_.fps, period_s_); }
+  bool Due(Tick k) const override { return k == FrameTick(next_, s_.fps, period_s_); }
 
-  void Capture(const mjData* d, const FrameText& text) {
+  void Capture(const mjData* d, const FrameText& text) override {
     const std::string err = pool_->Error();
     if (!err.empty()) throw InputError(err);
     const int slot = pool_->Acquire();
@@ -90,13 +84,13 @@ class FrameRecorder::Impl {
     ++next_;
   }
 
-  FrameStats Finish() {
+  FrameStats Finish() override {
     pool_->Drain();
     const std::string err = pool_->Error();
     if (!err.empty()) throw InputError(err);
     if (pool_->Written() > 0) {
       const std::vector<unsigned char> png =
-          render::EncodePng(pool_->sheet().data(), pool_->sheet_width(), pool_->sheet_height());
+          EncodePng(pool_->sheet().data(), pool_->sheet_width(), pool_->sheet_height());
       WriteFileAtomic(dir_ + "/contact_sheet.png", std::string(png.begin(), png.end()));
     }
     FrameStats st;
@@ -111,7 +105,7 @@ class FrameRecorder::Impl {
     return st;
   }
 
-  void RenderTo(const mjData* d, const FrameText& text, std::vector<unsigned char>* rgb) {
+  void RenderTo(const mjData* d, const FrameText& text, std::vector<unsigned char>* rgb) override {
     Render(d, text, rgb_scratch_.data());
     const std::size_t row = static_cast<std::size_t>(3) * s_.width_px;
     rgb->resize(row * s_.height_px);
@@ -119,7 +113,7 @@ class FrameRecorder::Impl {
       std::copy_n(rgb_scratch_.data() + row * (s_.height_px - 1 - y), row, rgb->data() + row * y);
   }
 
-  bool Project(const mjData* d, const double p[3], double* col, double* row) const {
+  bool Project(const mjData* d, const double p[3], double* col, double* row) const override {
     return gl_->Project(d, p, col, row);
   }
 
@@ -160,8 +154,8 @@ class FrameRecorder::Impl {
   double period_s_;
   std::string dir_;
   Clock::time_point t0_;
-  std::unique_ptr<render::GlScene> gl_;
-  std::unique_ptr<render::EncodePool> pool_;
+  std::unique_ptr<GlScene> gl_;
+  std::unique_ptr<EncodePool> pool_;
   std::vector<unsigned char> rgb_scratch_;
   long long next_ = 0;  // index of the next frame
   double render_s_ = 0.0;
@@ -170,23 +164,13 @@ class FrameRecorder::Impl {
   char values_[256] = "";
 };
 
-FrameRecorder::FrameRecorder(const mjModel* m, std::string model_name,
-                             const FrameSettings& settings, double period_s, Tick ticks,
-                             std::string frames_dir)
-    : impl_(std::make_unique<Impl>(m, std::move(model_name), settings, period_s, ticks,
-                                   std::move(frames_dir))) {}
+}  // namespace
 
-FrameRecorder::~FrameRecorder() = default;
-
-bool FrameRecorder::Due(Tick k) const { return impl_->Due(k); }
-void FrameRecorder::Capture(const mjData* d, const FrameText& text) { impl_->Capture(d, text); }
-FrameStats FrameRecorder::Finish() { return impl_->Finish(); }
-void FrameRecorder::RenderTo(const mjData* d, const FrameText& text,
-                             std::vector<unsigned char>* rgb) {
-  impl_->RenderTo(d, text, rgb);
-}
-bool FrameRecorder::Project(const mjData* d, const double p_W[3], double* col, double* row) const {
-  return impl_->Project(d, p_W, col, row);
+std::unique_ptr<Recorder> MakeOsmesaRecorder(const mjModel* m, std::string model_name,
+                                             const FrameSettings& settings, double period_s,
+                                             Tick ticks, std::string frames_dir) {
+  return std::make_unique<OsmesaRecorder>(m, std::move(model_name), settings, period_s, ticks,
+                                          std::move(frames_dir));
 }
 
-}  // namespace fb
+}  // namespace fb::render

@@ -156,9 +156,10 @@ struct DataDeleter {
 
 }  // namespace
 
-KeyFrames RenderKeyFrames(const mjModel* m, const std::string& model_name, const FrameSettings& s,
-                          const std::vector<KeyFrameSource>& sources, const ForceTrace& trace,
-                          const SheetCaption& caption) {
+KeyFrames render::RenderKeyFramesGl(const mjModel* m, const std::string& model_name,
+                                    const FrameSettings& s,
+                                    const std::vector<KeyFrameSource>& sources,
+                                    const ForceTrace& trace, const SheetCaption& caption) {
   const auto t0 = Clock::now();
   const int cam = FrameCameraId(m, model_name, s.camera);
   const int w = s.width_px, h = s.height_px;

@@ -1,16 +1,33 @@
-// Pieces of the OSMesa frame recorder (compiled only when FB_HAVE_RENDER): the GL scene that
-// renders on the simulation thread, and the pool of PNG encoders that runs beside it.
+// Pieces of the rendering module (libforcebench_render.so, built only when FB_HAVE_RENDER): the
+// GL scene that renders on the simulation thread, the pool of PNG encoders that runs beside it,
+// and the functions record/render_module.h's Module hands out.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "record/key_frames.h"
+#include "record/render_module.h"
+#include "record/renderer.h"
+
 namespace fb::render {
+
+// The module's FrameRecorder (frame_recorder.cc), key frames (key_frames.cc) and video
+// (video.cc): what FrameRecorder, RenderKeyFrames and AssembleVideo of record/ document.
+std::unique_ptr<Recorder> MakeOsmesaRecorder(const mjModel* m, std::string model_name,
+                                             const FrameSettings& settings, double period_s,
+                                             Tick ticks, std::string frames_dir);
+KeyFrames RenderKeyFramesGl(const mjModel* m, const std::string& model_name, const FrameSettings& s,
+                            const std::vector<KeyFrameSource>& sources, const ForceTrace& trace,
+                            const SheetCaption& caption);
+std::string AssembleVideoFfmpeg(const std::string& frames_dir, double fps,
+                                const std::string& video_path);
 
 // An OSMesa context with MuJoCo's scene and render context for one model, camera and size.
 // Lives on one thread (the one that made it); every call makes its context current first.

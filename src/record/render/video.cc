@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "record/render/render_internal.h"
 #include "record/renderer.h"
 
 extern char** environ;
@@ -42,8 +43,8 @@ std::string Trimmed(std::string s) {
 
 }  // namespace
 
-std::string AssembleVideo(const std::string& frames_dir, double fps,
-                          const std::string& video_path) {
+std::string render::AssembleVideoFfmpeg(const std::string& frames_dir, double fps,
+                                        const std::string& video_path) {
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty())
     return "no video: ffmpeg was not found on PATH (install ffmpeg for video.mp4); the frames "
