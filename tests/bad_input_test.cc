@@ -545,8 +545,8 @@ std::vector<Case> Cases() {
                        fast_period),
                {},
                "/task/duration_s: run valid: 36000 s at a 0.0001 s control period is 360000000 "
-               "rows x 20 columns of time series, about 57.6 GB in memory and 101 GB of CSV "
-               "text, beyond the limit of"});
+               "rows x 20 columns of time series, about 57.6 GB in memory (and 101 GB of CSV "
+               "text on disk), beyond the limit of"});
   c.push_back({"limit_series_memory_from_set",
                v,
                {"/task/duration_s=36000", "/control/period_s=0.0001", "/physics/timestep_s=0.0001"},

@@ -26,13 +26,28 @@ std::string TempName(const std::string& path) {
 }  // namespace
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
+  WriteFileAtomicStreamed(
+      path, [&content](const ByteSink& sink) { sink(content.data(), content.size()); });
+}
+
+void WriteFileAtomicStreamed(const std::string& path,
+                             const std::function<void(const ByteSink& sink)>& produce) {
   const std::string tmp = TempName(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    try {
+      produce([&out](const char* data, std::size_t n) {
+        if (out) out.write(data, static_cast<std::streamsize>(n));
+      });
+    } catch (...) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw;
+    }
     out.flush();
     if (!out) {
+      out.close();
       std::remove(tmp.c_str());
       throw InputError(path + ": write failed (disk full?)");
     }
@@ -73,6 +88,11 @@ ResultFolder::~ResultFolder() { close(lock_fd_); }  // closing releases the lock
 
 void ResultFolder::Write(const std::string& file, const std::string& content) const {
   WriteFileAtomic(Path(file), content);
+}
+
+void ResultFolder::WriteStreamed(const std::string& file,
+                                 const std::function<void(const ByteSink& sink)>& produce) const {
+  WriteFileAtomicStreamed(Path(file), produce);
 }
 
 }  // namespace fb

@@ -5,6 +5,8 @@
 // .forcebench.lock) while it lives, so they take turns and the last complete result stands.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 
 namespace fb {
@@ -12,6 +14,14 @@ namespace fb {
 // Writes content to path via a temporary name unique to this process and thread, and
 // rename(2). Throws InputError naming the path.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Hands its bytes to the file being written, in pieces.
+using ByteSink = std::function<void(const char* data, std::size_t n)>;
+// As WriteFileAtomic, with the content produced piece by piece by produce(sink), so it is never
+// held whole. When produce throws, or a write fails, the temporary file is removed and path is
+// left as it was: a half-written file never takes the finished name.
+void WriteFileAtomicStreamed(const std::string& path,
+                             const std::function<void(const ByteSink& sink)>& produce);
 
 class ResultFolder {
  public:
@@ -25,6 +35,8 @@ class ResultFolder {
   const std::string& dir() const { return dir_; }
   std::string Path(const std::string& file) const { return dir_ + "/" + file; }
   void Write(const std::string& file, const std::string& content) const;
+  void WriteStreamed(const std::string& file,
+                     const std::function<void(const ByteSink& sink)>& produce) const;
 
  private:
   std::string dir_;

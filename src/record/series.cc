@@ -30,6 +30,15 @@ std::vector<double> Series::Column(const std::string& name) const {
 std::string Series::ToCsv() const {
   std::string out;
   out.reserve(rows() * cols() * 14 + 256);
+  WriteCsv([&out](const char* data, std::size_t n) { out.append(data, n); },
+           rows() * cols() * 14 + 256);
+  return out;
+}
+
+void Series::WriteCsv(const std::function<void(const char*, std::size_t)>& sink,
+                      std::size_t buffer_bytes) const {
+  std::string out;
+  out.reserve(buffer_bytes + 64);
   for (std::size_t c = 0; c < cols(); ++c) out += (c ? "," : "") + names_[c];
   out += '\n';
   char buf[32];
@@ -40,8 +49,12 @@ std::string Series::ToCsv() const {
       out.append(buf, static_cast<std::size_t>(n));
     }
     out += '\n';
+    if (out.size() >= buffer_bytes) {
+      sink(out.data(), out.size());
+      out.clear();
+    }
   }
-  return out;
+  if (!out.empty()) sink(out.data(), out.size());
 }
 
 }  // namespace fb

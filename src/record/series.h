@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ class Series {
 
   // CSV with a header row; numbers as %.10g, so the same run gives the same bytes.
   std::string ToCsv() const;
+  // The same bytes as ToCsv(), handed to sink in pieces of at most about buffer_bytes: the
+  // text of a long series is never held whole (timeseries.csv is written this way).
+  static constexpr std::size_t kCsvBufferBytes = 1 << 20;
+  void WriteCsv(const std::function<void(const char* data, std::size_t n)>& sink,
+                std::size_t buffer_bytes = kCsvBufferBytes) const;
 
  private:
   std::vector<std::string> names_;

@@ -66,8 +66,8 @@ void CheckRunMemory(const Scenario& s, const RunEstimate& e) {
                    NumberText(s.task.duration_s) + " s at a " + NumberText(s.period_s()) +
                    " s control period is " + std::to_string(e.rows) + " rows x " +
                    std::to_string(e.cols) + " columns of time series, about " +
-                   ByteText(e.series_bytes) + " in memory and " + ByteText(e.csv_bytes) +
-                   " of CSV text, beyond the limit of " + ByteText(limit) +
+                   ByteText(e.series_bytes) + " in memory (and " + ByteText(e.csv_bytes) +
+                   " of CSV text on disk), beyond the limit of " + ByteText(limit) +
                    " for one run (shorten the run or lengthen /control/period_s)");
 }
 

@@ -39,9 +39,9 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// What a run needs, estimated by Prepare before anything runs (SPEC §9). The series is kept in
-// memory whole (the metrics read it after the run) and written as one CSV text, so its peak is
-// both at once.
+// What a run needs, estimated by Prepare before anything runs (SPEC §9). The series' values are
+// kept in memory whole (the metrics read them after the run); its CSV text is formatted into
+// timeseries.csv through a bounded buffer (Series::kCsvBufferBytes), never held whole.
 struct RunEstimate {
   long long rows = 0;             // one per control tick
   long long cols = 0;             // base columns, controller telemetry, plant extras
@@ -51,7 +51,7 @@ struct RunEstimate {
   long long frames = 0;           // PNG frames, when the run renders them
   double frames_bytes = 0.0;      // frames x width x height x kPngBytesPerPixel
   double key_frames_bytes = 0.0;  // key frames and contact sheet, when /outputs/key_frames
-  double MemoryBytes() const { return series_bytes + csv_bytes; }
+  double MemoryBytes() const { return series_bytes; }
   // What the result folder will hold: the series, the small files and, with frames, the PNGs.
   double DiskBytes(bool with_frames) const;
   // "timeseries.csv about 1.2 GB, 900 frames about 250 MB"
@@ -65,8 +65,8 @@ constexpr double kPngBytesPerPixel = 0.25;
 // Bytes besides the series: metrics.json, model.xml, scenario.resolved.json, run.log.
 constexpr double kSmallFilesBytes = 1.0e6;
 
-// The most one run's series may take in memory, the values and their CSV text together: 4 GiB,
-// or half the machine's physical memory when that is less. Prepare refuses a run beyond it.
+// The most one run's series values may take in memory: 4 GiB, or half the machine's physical
+// memory when that is less. Prepare refuses a run beyond it.
 double SeriesMemoryLimitBytes();
 
 // Statistics of one telemetry column over the metric windows.
