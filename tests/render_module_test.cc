@@ -25,16 +25,6 @@ namespace fs = std::filesystem;
 class RenderModuleTest : public test::MujocoTest {};
 
 const char* const kPlane = "scenarios/paper-sim/plane.json";
-const std::string kShort =
-    std::string("run ") + kPlane +
-    " --only '*-hi' --set /task/duration_s=0.3 --set /task/tracking_start_s=0.1";
-
-// How often part occurs in s.
-std::size_t Count(const std::string& s, const std::string& part) {
-  std::size_t n = 0;
-  for (std::size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + 1)) ++n;
-  return n;
-}
 
 // True when this process has a file whose path contains part mapped.
 bool Mapped(const std::string& part) {
@@ -69,6 +59,17 @@ TEST_F(RenderModuleTest, ARunWithoutFramesNeverOpensTheModule) {
 }
 
 #if FB_HAVE_RENDER
+
+const std::string kShort =
+    std::string("run ") + kPlane +
+    " --only '*-hi' --set /task/duration_s=0.3 --set /task/tracking_start_s=0.1";
+
+// How often part occurs in s.
+std::size_t Count(const std::string& s, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + 1)) ++n;
+  return n;
+}
 
 // The CLI with FORCEBENCH_RENDER_MODULE naming module; checks the three messages.
 void ExpectUnavailable(const std::string& module, const std::string& says) {
