@@ -103,7 +103,8 @@ struct RunResult {
   std::string dir;                 // the result folder, once written
   long long frames_written = 0;    // PNG frames in <dir>/frames/
   // Key frames: status "written", "off" (not asked for), "unavailable" (a build without
-  // rendering) or "failed" (reason says why; the run itself stands).
+  // rendering, or its module cannot be opened; reason says which) or "failed" (reason says
+  // why; the run itself stands).
   KeyFrames key_frames;
   std::string key_frames_status = "off";
   std::string key_frames_reason;
