@@ -246,7 +246,9 @@ TEST_F(ArmPlantTest, AnUnreachablePathIsALoadErrorNamingItsJsonPath) {
   }
 }
 
-// The sine plate is a row of boxes whose top faces are chords of the profile.
+// The sine plate is a row of capsules of radius ρ along the chords of the curve ρ below the
+// profile (along its normal): each capsule's axis ends lie on that inner curve, so the capsules'
+// top is the profile within the chord error.
 TEST_F(ArmPlantTest, TheSinePlateFollowsTheProfile) {
   const Scenario s = ArmScenario("sine");
   auto plant = MakeArm(s);
@@ -254,19 +256,28 @@ TEST_F(ArmPlantTest, TheSinePlateFollowsTheProfile) {
   const mjModel* m = plant->model();
   const mjData* d = plant->data();
   const auto& plate = dynamic_cast<const SpringPlate&>(plant->workpiece());
+  const SurfaceProfile& profile = plate.profile();
   const std::vector<std::string>& geoms = plate.Fragment().surface_geoms;
-  EXPECT_EQ(geoms.size(), 300u);  // 0.3 m of plate in 1 mm chords
+  EXPECT_EQ(geoms.size(), 150u);  // 0.3 m of plate in 2 mm chords
   double worst = 0.0;
   for (const std::string& name : geoms) {
     const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+    ASSERT_EQ(m->geom_type[g], mjGEOM_CAPSULE) << name;
     const mjtNum* p = d->geom_xpos + 3 * g;
     const mjtNum* R = d->geom_xmat + 9 * g;
-    const mjtNum* size = m->geom_size + 3 * g;
+    const double rho = m->geom_size[3 * g], half = m->geom_size[3 * g + 1];
     for (double end : {-1.0, 1.0}) {
-      // The top edge's end: centre + end * half-length * x-axis + half-thickness * z-axis.
-      const double x = p[0] + end * size[0] * R[0] + size[2] * R[2];
-      const double z = p[2] + end * size[0] * R[6] + size[2] * R[8];
-      worst = std::max(worst, std::fabs(z - plate.profile().HeightAt(x)));
+      // The axis end (the capsule's axis is its z axis), and the profile point ρ above it
+      // along the normal there: x = q_x + ρ n_x(x), solved by fixed-point iteration.
+      const double qx = p[0] + end * half * R[2], qz = p[2] + end * half * R[8];
+      double x = qx, nx = 0.0, nz = 1.0;
+      for (int it = 0; it < 50; ++it) {
+        const double slope = profile.SlopeAt(x);
+        nx = -slope / std::hypot(1.0, slope);
+        nz = 1.0 / std::hypot(1.0, slope);
+        x = qx + rho * nx;
+      }
+      worst = std::max(worst, std::fabs(qz + rho * nz - profile.HeightAt(x)));
     }
   }
   EXPECT_LT(worst, 1e-12);

@@ -15,6 +15,21 @@ double SpringStiffness::At(double t_s) const {
   return mean_N_per_m + amplitude_N_per_m * std::sin(frequency_rad_per_s * t_s);
 }
 
+double SurfaceProfile::SlopeAt(double x_m) const {
+  const double s = x_m - start_x_m;
+  switch (type) {
+    case ProfileType::kPlane:
+      return 0.0;
+    case ProfileType::kSlope:
+      return grade;
+    case ProfileType::kSine: {
+      const double k = 2.0 * M_PI / wavelength_m;
+      return amplitude_m * k * std::cos(k * s);
+    }
+  }
+  return 0.0;
+}
+
 double SurfaceProfile::HeightAt(double x_m) const {
   const double s = x_m - start_x_m;
   switch (type) {
@@ -78,6 +93,10 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
                     ? std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / w_.profile_segment_m)))
                     : 1;
   auto top = [&](double x) { return shaped ? profile_.HeightAt(x) : 0.0; };
+  // The profile's unit normal (up) at x.
+  auto slope = [&](double x) { return profile_.SlopeAt(x); };
+  auto normal_x = [&](double x) { return -slope(x) / std::hypot(1.0, slope(x)); };
+  auto normal_z = [&](double x) { return 1.0 / std::hypot(1.0, slope(x)); };
 
   std::ostringstream wb, c;
   double z_min = 0.0;
@@ -87,24 +106,53 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
      << "    <body name=\"plate\" pos=\"0 0 0\">\n"
      << "      <joint name=\"plate_z\" type=\"slide\" axis=\"0 0 1\" stiffness=\""
      << F(stiffness_.At(0.0)) << "\" damping=\"" << F(w_.plate_damping_N_s_per_m) << "\"/>\n";
+  const bool chords = n > 1;
+  const std::string pair_end =
+      std::string(shaped ? "condim=\"1\""
+                         : "condim=\"3\" friction=\"0.3 0.3 0.005 0.0001 0.0001\"") +
+      " solref=\"" + F(w_.contact_timeconst_s) + " 1\" solimp=\"" + F(w_.contact_impedance) + " " +
+      F(w_.contact_impedance) + " 0.001\"/>\n";
   for (int i = 0; i < n; ++i) {
-    // Segment i is the chord from (xa, ha) to (xb, hb); the box hangs below it.
     const double xa = x_lo + (x_hi - x_lo) * i / n, xb = x_lo + (x_hi - x_lo) * (i + 1) / n;
-    const double ha = top(xa), hb = top(xb);
-    const double len = std::hypot(xb - xa, hb - ha);
-    const double ux = (xb - xa) / len, uz = (hb - ha) / len;
-    const double cx = 0.5 * (xa + xb) + kPlateHalfThickness_m * uz;
-    const double cz = 0.5 * (ha + hb) - kPlateHalfThickness_m * ux;
-    z_min = std::min(z_min, std::min(ha, hb));
     const std::string name = "plate_seg" + std::to_string(i);
-    wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << F(cx) << " 0 " << F(cz)
-       << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
-       << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+    if (chords) {
+      // Capsule i of radius ρ lies along the chord from Q(xa) to Q(xb), Q(x) the point ρ below
+      // the profile along its normal: the capsules' union is the chord polygon of that inner
+      // offset curve, grown by ρ, so the roller rides it as it would ride the profile (within
+      // the chord error), and a capsule-capsule contact is a closed-form test.
+      const double qa[2] = {xa - kPlateHalfThickness_m * normal_x(xa),
+                            top(xa) - kPlateHalfThickness_m * normal_z(xa)};
+      const double qb[2] = {xb - kPlateHalfThickness_m * normal_x(xb),
+                            top(xb) - kPlateHalfThickness_m * normal_z(xb)};
+      z_min = std::min(z_min, std::min(top(xa), top(xb)));
+      wb << "      <geom name=\"" << name << "\" type=\"capsule\" fromto=\"" << F(qa[0]) << " 0 "
+         << F(qa[1]) << " " << F(qb[0]) << " 0 " << F(qb[1]) << "\" size=\""
+         << F(kPlateHalfThickness_m) << "\" mass=\"0\" material=\"plate\"/>\n";
+    } else {
+      // One box whose top face is the chord from (xa, ha) to (xb, hb): plane and slope, exact.
+      const double ha = top(xa), hb = top(xb);
+      const double len = std::hypot(xb - xa, hb - ha);
+      const double ux = (xb - xa) / len, uz = (hb - ha) / len;
+      const double cx = 0.5 * (xa + xb) + kPlateHalfThickness_m * uz;
+      const double cz = 0.5 * (ha + hb) - kPlateHalfThickness_m * ux;
+      z_min = std::min(z_min, std::min(ha, hb));
+      wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << F(cx) << " 0 " << F(cz)
+         << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
+         << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+    }
     c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name << "\" "
-      << (shaped ? "condim=\"1\"" : "condim=\"3\" friction=\"0.3 0.3 0.005 0.0001 0.0001\"")
-      << " solref=\"" << F(w_.contact_timeconst_s) << " 1\" solimp=\"" << F(w_.contact_impedance)
-      << " " << F(w_.contact_impedance) << " 0.001\"/>\n";
+      << pair_end;
     fragment_.surface_geoms.push_back(name);
+  }
+  if (chords) {
+    // The capsules are massless and the plate's mass sits in a slab below them (a box of
+    // principal axes along the world's, which the MJCF written back reproduces bit for bit;
+    // the plate only slides along z, so its inertia does not matter).
+    const double z_top = z_min - 2.0 * kPlateHalfThickness_m;
+    wb << "      <geom name=\"plate_base\" type=\"box\" pos=\"" << F(0.5 * (x_lo + x_hi)) << " 0 "
+       << F(z_top - kPlateHalfThickness_m) << "\" size=\"" << F(0.5 * (x_hi - x_lo)) << " "
+       << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+    z_min = z_top;
   }
   wb << "    </body>\n";
   const double x_mid = 0.5 * (x_lo + x_hi);

@@ -33,6 +33,8 @@ struct SurfaceProfile {
   double wavelength_m = 0.1;
   // Height of the surface above its nominal position at path coordinate x [m].
   double HeightAt(double x_m) const;
+  // Its derivative dh/dx at x.
+  double SlopeAt(double x_m) const;
 };
 
 // The /workpiece section of type spring_plate, for both plants (the slider's plate and the
@@ -47,7 +49,7 @@ struct SpringPlateParams {
   double slope_grade = 0.1;
   double sine_amplitude_m = 0.003;
   double sine_wavelength_m = 0.1;
-  double profile_segment_m = 0.001;
+  double profile_segment_m = 0.002;
   double plate_overhang_m = 0.05;
   double contact_timeconst_s = 0.002;
   double contact_impedance = 0.99;
@@ -82,8 +84,9 @@ struct SpringPlateParams {
       Number("sine_wavelength_m", 1e-3, 100.0, "wavelength of the sine profile"));
     v(profile_segment_m,
       Number("profile_segment_m", 1e-4, 0.1,
-             "arm: length of the flat boxes the sine plate is built of (chord error "
-             "A (2π/λ)² s² / 8)"));
+             "arm: chord length of the capsules the sine plate is built of (chord error "
+             "A k² (1 + ρ A k²) s² / 8, k = 2π/λ, ρ = 0.01 m: 6.6 µm at 2 mm for the default "
+             "sine)"));
     v(plate_overhang_m, Number("plate_overhang_m", 0.0, 1.0,
                                "arm: how far the plate reaches beyond both ends of the path"));
     v(contact_timeconst_s,
@@ -116,9 +119,12 @@ enum class PlateProfile {
 // start of the path. The MJCF (body "plate" with the slide "plate_z", geoms plate_seg<i>, a
 // mount, pairs with the host's geom "roller") is pasted into the plant's model.
 // kShape: the top face is shaped like the profile along x — one box for plane and slope
-// (exact), a row of thin boxes along the sine, each a chord of it (profile_segment_m; the chord
-// error A (2π/λ)² s² / 8 is 1.5 µm at 1 mm); the plate spans the path plus plate_overhang_m at
-// both ends. The roller-plate contact is frictionless (condim 1): the roller spins freely, so an
+// (exact); for the sine a row of capsules of radius ρ = 0.01 m along the chords (profile_segment_m)
+// of the curve ρ below the profile, whose union's top is the profile within the chord error
+// A k² (1 + ρ A k²) s² / 8 (k = 2π/λ; 6.6 µm at 2 mm), massless, on a flat slab that carries
+// the plate's mass. A capsule meets the roller (a capsule) in a closed-form test, where a box
+// needs the general box-capsule one; the plate spans the path plus plate_overhang_m at both
+// ends. The roller-plate contact is frictionless (condim 1): the roller spins freely, so an
 // ideal one feels no tangential force. With friction, the roller touching two adjacent chords
 // at once cannot roll at both contact points and the friction constraints fight (force spikes
 // of up to 8 N and single-tick contact losses at every junction of the sine's boxes).
