@@ -86,7 +86,9 @@ std::map<std::string, RunResult> RunSuite(const Point& p,
   sets.insert(sets.end(), more.begin(), more.end());
   std::map<std::string, RunResult> runs;
   for (const char* s : {"plane", "slope", "sine"}) {
-    auto r = test::RunAll(test::Load(std::string("scenarios/paper-sim/") + s + ".json", sets));
+    // The paper's five controllers: the claims do not involve the PI baseline (which has no b_d).
+    auto r = test::RunAll(test::Load(std::string("scenarios/paper-sim/") + s + ".json", sets,
+                                     {"*-hi", "*-ahi-*", "*-dahi-*"}));
     runs.insert(r.begin(), r.end());
   }
   return runs;
