@@ -89,11 +89,11 @@ TEST(Config, EveryRegisteredSectionIsWellDeclared) {
 }
 
 // The shipped preset files name parameters their controller declares (a misspelt one would
-// fail to load), and there are the eight of the two studies.
+// fail to load), and there are the eight of the two studies and the two tuned on the tape.
 TEST(Config, PresetsNameDeclaredParameters) {
   const ScenarioSchema& s = DefaultSchema();
   const PresetListing l = ListPresets(s.controllers);
-  ASSERT_EQ(l.presets.size(), 8u);
+  ASSERT_EQ(l.presets.size(), 10u);
   for (const Preset& p : l.presets) {
     const SectionType* c = FindType(s.controllers, p.controller);
     ASSERT_NE(c, nullptr) << p.controller;
