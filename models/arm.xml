@@ -12,7 +12,7 @@
 <mujoco model="forcebench-arm">
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="0.0005" integrator="Euler" gravity="0 0 -9.81"/>
-  <size nconmax="200" njmax="800"/>
+  <size nconmax="50" njmax="200"/>
 
   <visual>
     <global offwidth="1280" offheight="960"/>
