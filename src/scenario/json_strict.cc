@@ -170,4 +170,24 @@ json LoadStrictJsonFile(const std::string& path) {
   return ParseStrictJson(text, path);
 }
 
+std::string DescribeJson(const nlohmann::json& j) {
+  using nlohmann::json;
+  switch (j.type()) {
+    case json::value_t::string:
+      return "the string " + Quoted(j.get_ref<const std::string&>(), 40);
+    case json::value_t::boolean:
+      return std::string("the boolean ") + (j.get<bool>() ? "true" : "false");
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return j.empty() ? "an empty object" : "an object";
+    case json::value_t::array:
+      return j.empty() ? "an empty array" : "an array";
+    case json::value_t::discarded:
+      return "nothing";
+    default:
+      return j.dump();  // a number
+  }
+}
+
 }  // namespace fb

@@ -31,4 +31,8 @@ nlohmann::json LoadStrictJsonFile(const std::string& path);
 // RFC 6901 escaping of one reference token ("~" -> "~0", "/" -> "~1").
 std::string PointerToken(const std::string& key);
 
+// What a value is, for a message: bounded, one line, never recursive (a value may be nested
+// deep or hold any text), e.g. "the string \"abc\"", "an empty object", "null", "3.5".
+std::string DescribeJson(const nlohmann::json& j);
+
 }  // namespace fb

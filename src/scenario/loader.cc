@@ -21,27 +21,6 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// What a value is, for a message: bounded, one line, never recursive (a value may be nested
-// deep or hold any text).
-std::string Describe(const json& j) {
-  switch (j.type()) {
-    case json::value_t::string:
-      return "the string " + Quoted(j.get_ref<const std::string&>(), 40);
-    case json::value_t::boolean:
-      return std::string("the boolean ") + (j.get<bool>() ? "true" : "false");
-    case json::value_t::null:
-      return "null";
-    case json::value_t::object:
-      return j.empty() ? "an empty object" : "an object";
-    case json::value_t::array:
-      return j.empty() ? "an empty array" : "an array";
-    case json::value_t::discarded:
-      return "nothing";
-    default:
-      return j.dump();  // a number
-  }
-}
-
 std::string Number(double v) { return NumberText(v); }
 
 // ptr is prefix itself or lies below it.
@@ -108,7 +87,7 @@ std::string AllowedKeys(const ParamTable& table, const std::vector<std::string>&
 }
 
 void ExpectObject(const Context& cx, const json& j, const std::string& ptr) {
-  if (!j.is_object()) cx.Fail(ptr, "expected an object, got " + Describe(j));
+  if (!j.is_object()) cx.Fail(ptr, "expected an object, got " + DescribeJson(j));
 }
 
 // Reads the keys of obj declared in table into values; keys listed in extra are skipped.
@@ -124,7 +103,7 @@ void ReadTable(const Context& cx, const json& obj, const ParamTable& table, cons
     const json& v = it.value();
     switch (spec->kind) {
       case ParamKind::kChoice: {
-        if (!v.is_string()) cx.Fail(kptr, "expected a string, got " + Describe(v));
+        if (!v.is_string()) cx.Fail(kptr, "expected a string, got " + DescribeJson(v));
         const std::string s = v.get<std::string>();
         if (std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
           cx.Fail(kptr, "\"" + s + "\" is not allowed; expected " + spec->RangeText());
@@ -133,16 +112,16 @@ void ReadTable(const Context& cx, const json& obj, const ParamTable& table, cons
       }
       case ParamKind::kString:
         if (!v.is_string() || v.get<std::string>().empty())
-          cx.Fail(kptr, "expected a non-empty string, got " + Describe(v));
+          cx.Fail(kptr, "expected a non-empty string, got " + DescribeJson(v));
         values->SetChoice(key, v.get<std::string>());
         break;
       case ParamKind::kBool:
-        if (!v.is_boolean()) cx.Fail(kptr, "expected true or false, got " + Describe(v));
+        if (!v.is_boolean()) cx.Fail(kptr, "expected true or false, got " + DescribeJson(v));
         values->SetNum(key, v.get<bool>() ? 1.0 : 0.0);
         break;
       case ParamKind::kInteger:
       case ParamKind::kNumber: {
-        if (!v.is_number()) cx.Fail(kptr, "expected a number, got " + Describe(v));
+        if (!v.is_number()) cx.Fail(kptr, "expected a number, got " + DescribeJson(v));
         if (spec->kind == ParamKind::kInteger && !v.is_number_integer())
           cx.Fail(kptr, "expected a whole number, got " + v.dump());
         const double d = v.get<double>();
@@ -358,7 +337,7 @@ bool IsValidName(const std::string& s) {
 }
 
 std::string ReadName(const Context& cx, const json& j, const std::string& ptr) {
-  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + Describe(j));
+  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + DescribeJson(j));
   const std::string s = j.get<std::string>();
   if (!IsValidName(s))
     cx.Fail(ptr, Quoted(s) +
@@ -383,7 +362,7 @@ Scenario Validate(const Context& cx, const ScenarioSchema& schema, const json& d
   r["name"] = s.name;
   if (doc.contains("description")) {
     if (!doc["description"].is_string())
-      cx.Fail("/description", "expected a string, got " + Describe(doc["description"]));
+      cx.Fail("/description", "expected a string, got " + DescribeJson(doc["description"]));
     s.description = doc["description"].get<std::string>();
     // Text from a file is UTF-8 by then (the parser checks); text handed in by a caller may
     // not be, and the resolved echo could not be written.
@@ -398,7 +377,8 @@ Scenario Validate(const Context& cx, const ScenarioSchema& schema, const json& d
     else if (j.is_number_integer() && j.get<std::int64_t>() == 0)
       s.seed = 0;
     else
-      cx.Fail("/seed", "expected a whole number in [0, 18446744073709551615], got " + Describe(j));
+      cx.Fail("/seed",
+              "expected a whole number in [0, 18446744073709551615], got " + DescribeJson(j));
   }
   r["seed"] = s.seed;
 
@@ -552,7 +532,7 @@ std::string CheckHeader(const Context& cx, const json& doc) {
             "missing; this forcebench reads schema_version " + std::to_string(kSchemaVersion));
   if (!doc["schema_version"].is_number_integer() ||
       doc["schema_version"].get<long long>() != kSchemaVersion)
-    cx.Fail("/schema_version", "got " + Describe(doc["schema_version"]) +
+    cx.Fail("/schema_version", "got " + DescribeJson(doc["schema_version"]) +
                                    "; this forcebench reads schema_version " +
                                    std::to_string(kSchemaVersion));
   if (!doc.contains("name")) cx.Fail("/name", "missing; every scenario has a name");
@@ -598,7 +578,7 @@ std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const json&
   if (doc.contains("variants")) {
     const json& vars = doc["variants"];
     if (!vars.is_array() || vars.empty())
-      cx.Fail("/variants", "expected a non-empty array of objects, got " + Describe(vars));
+      cx.Fail("/variants", "expected a non-empty array of objects, got " + DescribeJson(vars));
     std::set<std::string> seen;
     for (size_t i = 0; i < vars.size(); ++i) {
       const std::string vptr = "/variants/" + std::to_string(i);

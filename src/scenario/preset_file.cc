@@ -26,23 +26,6 @@ constexpr const char* kRuleSigmaMax = "1/sigma_max";
   throw InputErrorAt(source, ptr, msg);
 }
 
-std::string Kind(const json& j) {
-  switch (j.type()) {
-    case json::value_t::string:
-      return "the string " + Quoted(j.get_ref<const std::string&>(), 40);
-    case json::value_t::boolean:
-      return std::string("the boolean ") + (j.get<bool>() ? "true" : "false");
-    case json::value_t::null:
-      return "null";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::array:
-      return "an array";
-    default:
-      return j.dump();
-  }
-}
-
 void CheckKeys(const std::string& source, const json& obj, const std::string& ptr,
                const std::vector<std::string>& allowed) {
   for (auto it = obj.begin(); it != obj.end(); ++it)
@@ -59,7 +42,8 @@ std::string ReadString(const std::string& source, const json& obj, const std::st
     if (required) Fail(source, "/" + key, "missing; every preset file has a " + key);
     return "";
   }
-  if (!obj[key].is_string()) Fail(source, "/" + key, "expected a string, got " + Kind(obj[key]));
+  if (!obj[key].is_string())
+    Fail(source, "/" + key, "expected a string, got " + DescribeJson(obj[key]));
   return obj[key].get<std::string>();
 }
 
@@ -86,19 +70,20 @@ double Eq43(double m, double b, double T) { return (m + b * T) / (b * T); }
 
 void ReadScaling(const std::string& source, const json& obj, const ParamTable& table, Preset* p) {
   const std::string ptr = "/scaling";
-  if (!obj.is_object()) Fail(source, ptr, "expected an object, got " + Kind(obj));
+  if (!obj.is_object()) Fail(source, ptr, "expected an object, got " + DescribeJson(obj));
   CheckKeys(source, obj, ptr, {"force_N", "period_s", "rules", "derivation"});
   for (const char* key : {"force_N", "period_s"}) {
     const std::string kptr = ptr + "/" + key;
     if (!obj.contains(key)) Fail(source, kptr, "missing; the reference point of the values");
     if (!obj[key].is_number() || !(obj[key].get<double>() > 0.0))
-      Fail(source, kptr, "expected a number > 0, got " + Kind(obj[key]));
+      Fail(source, kptr, "expected a number > 0, got " + DescribeJson(obj[key]));
   }
   p->scaling.force_N = obj["force_N"].get<double>();
   p->scaling.period_s = obj["period_s"].get<double>();
   if (obj.contains("derivation")) {
     if (!obj["derivation"].is_string())
-      Fail(source, ptr + "/derivation", "expected a string, got " + Kind(obj["derivation"]));
+      Fail(source, ptr + "/derivation",
+           "expected a string, got " + DescribeJson(obj["derivation"]));
     p->scaling.derivation = obj["derivation"].get<std::string>();
   }
   if (!obj.contains("rules") || !obj["rules"].is_object() || obj["rules"].empty())
@@ -114,7 +99,7 @@ void ReadScaling(const std::string& source, const json& obj, const ParamTable& t
       Fail(source, rptr, "a scaled parameter needs its value at the reference point in /values");
     const auto& all = PresetScalingRules();
     if (!it->is_string() || std::find(all.begin(), all.end(), it->get<std::string>()) == all.end())
-      Fail(source, rptr, "got " + Kind(*it) + "; expected one of: " + rules);
+      Fail(source, rptr, "got " + DescribeJson(*it) + "; expected one of: " + rules);
     const std::string rule = it->get<std::string>();
     std::vector<std::string> needs;
     if (rule == kRuleEq43) needs = {"m_d_kg", "b_d_N_s_per_m"};
@@ -182,7 +167,7 @@ double PresetScaleFactor(const Preset& p, const std::string& rule, const PresetT
 
 Preset ReadPresetJson(const json& doc, const std::string& source,
                       const std::vector<SectionType>& controllers) {
-  if (!doc.is_object()) Fail(source, "", "expected a preset object, got " + Kind(doc));
+  if (!doc.is_object()) Fail(source, "", "expected a preset object, got " + DescribeJson(doc));
   CheckKeys(source, doc, "", {"name", "controller", "mode", "derivation", "values", "scaling"});
   Preset p;
   p.source = source;
@@ -213,7 +198,8 @@ Preset ReadPresetJson(const json& doc, const std::string& source,
   p.rationale = ReadString(source, doc, "derivation", true);
   if (!doc.contains("values")) Fail(source, "/values", "missing; the parameter values");
   const json& values = doc["values"];
-  if (!values.is_object()) Fail(source, "/values", "expected an object, got " + Kind(values));
+  if (!values.is_object())
+    Fail(source, "/values", "expected an object, got " + DescribeJson(values));
   for (auto it = values.begin(); it != values.end(); ++it) {
     const std::string& key = it.key();
     const std::string kptr = "/values/" + PointerToken(key);
@@ -232,7 +218,7 @@ Preset ReadPresetJson(const json& doc, const std::string& source,
     const json& v = it.value();
     switch (spec->kind) {
       case ParamKind::kChoice:
-        if (!v.is_string()) Fail(source, kptr, "expected a string, got " + Kind(v));
+        if (!v.is_string()) Fail(source, kptr, "expected a string, got " + DescribeJson(v));
         if (std::find(spec->choices.begin(), spec->choices.end(), v.get<std::string>()) ==
             spec->choices.end())
           Fail(source, kptr,
@@ -241,16 +227,16 @@ Preset ReadPresetJson(const json& doc, const std::string& source,
         break;
       case ParamKind::kString:
         if (!v.is_string() || v.get<std::string>().empty())
-          Fail(source, kptr, "expected a non-empty string, got " + Kind(v));
+          Fail(source, kptr, "expected a non-empty string, got " + DescribeJson(v));
         p.values.emplace_back(key, v.get<std::string>(), true);
         break;
       case ParamKind::kBool:
-        if (!v.is_boolean()) Fail(source, kptr, "expected true or false, got " + Kind(v));
+        if (!v.is_boolean()) Fail(source, kptr, "expected true or false, got " + DescribeJson(v));
         p.values.emplace_back(key, v.get<bool>() ? 1.0 : 0.0);
         break;
       case ParamKind::kInteger:
       case ParamKind::kNumber: {
-        if (!v.is_number()) Fail(source, kptr, "expected a number, got " + Kind(v));
+        if (!v.is_number()) Fail(source, kptr, "expected a number, got " + DescribeJson(v));
         if (spec->kind == ParamKind::kInteger && !v.is_number_integer())
           Fail(source, kptr, "expected a whole number, got " + v.dump());
         const double d = v.get<double>();
