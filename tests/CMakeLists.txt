@@ -5,23 +5,27 @@ include(GoogleTest)
 # then runs each case in its own process. The claims tests simulate whole suites in a shared
 # fixture, so each of them is one ctest: the suite is simulated once per binary.
 set(FB_WHOLE_BINARY_TESTS paper_claims_test arm_sim_claims_test paper_exp_claims_test)
+# The helpers every test binary shares (tests/support/), compiled once.
+add_library(fb_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/support/mujoco_test.cc)
+target_link_libraries(fb_test_support PUBLIC fb_runner fb_gate fb_sweep fb_validation GTest::gtest)
+target_include_directories(fb_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fb_test_support PRIVATE ${FB_WARNINGS})
+target_compile_definitions(fb_test_support PUBLIC FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                  FB_CLI_PATH="$<TARGET_FILE:forcebench>")
+if(FB_HAVE_RENDER)  # support/image.h decodes the PNGs the rendering module writes
+  target_link_libraries(fb_test_support PUBLIC ${LODEPNG_LIBRARY})
+  target_include_directories(fb_test_support PUBLIC ${LODEPNG_INCLUDE_DIR})
+endif()
+
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc
-                         ${CMAKE_CURRENT_SOURCE_DIR}/support/suite.cc
-                         ${CMAKE_CURRENT_SOURCE_DIR}/support/mujoco_test.cc)
-  target_link_libraries(${name} PRIVATE fb_runner fb_gate fb_sweep fb_validation GTest::gtest
-                                        GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fb_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${FB_WARNINGS})
-  target_compile_definitions(${name} PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                             FB_CLI_PATH="$<TARGET_FILE:forcebench>")
   add_dependencies(${name} forcebench)
-  if(FB_HAVE_RENDER)  # support/image.h decodes the PNGs the rendering module writes
-    target_link_libraries(${name} PRIVATE ${LODEPNG_LIBRARY})
-    target_include_directories(${name} PRIVATE ${LODEPNG_INCLUDE_DIR})
-  endif()
   if(name IN_LIST FB_WHOLE_BINARY_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT 900)
@@ -73,3 +77,5 @@ set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>
                            ${CMAKE_BINARY_DIR}/gate)
 set_tests_properties(gate PROPERTIES TIMEOUT 900)
+# The longest tests start first under ctest -j, beside the short ones, instead of last.
+set_tests_properties(gate paper_exp_claims_test plugin_example PROPERTIES COST 1000)
