@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "plant/mujoco/mjcf_writeback.h"
 
 namespace fb {
 namespace {
@@ -50,6 +51,24 @@ TEST(MujocoGuard, ErrorInsideAStepReturnsInsteadOfExiting) {
   mj_deleteModel(ok);
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+// A text compiled before comes back as a copy of that compile: equal bit for bit, and its own.
+TEST(MujocoGuard, ATextCompiledBeforeIsCopiedNotShared) {
+  const std::string text = std::string(kBall).replace(std::string(kBall).find("0.1"), 3, "0.125");
+  mjModel* a = LoadModelFromString(text, "cached-ball.xml");
+  mjModel* b = LoadModelFromString(text, "cached-ball.xml");
+  ASSERT_NE(a, b);
+  EXPECT_EQ(FirstModelDifference(a, b), "");
+  EXPECT_EQ(a->geom_size[0], 0.125);
+  a->geom_size[0] = 0.5;  // an edit of one is not seen by the other, nor by the next load
+  mjModel* c = LoadModelFromString(text, "cached-ball.xml");
+  EXPECT_EQ(b->geom_size[0], 0.125);
+  EXPECT_EQ(c->geom_size[0], 0.125);
+  // The same text under another name is another model (the name is its file in MuJoCo's VFS).
+  mjModel* d = LoadModelFromString(text, "other-ball.xml");
+  EXPECT_EQ(FirstModelDifference(b, d), "");
+  for (mjModel* m : {a, b, c, d}) mj_deleteModel(m);
 }
 
 TEST(MujocoGuard, BadModelIsAnInputErrorWithMujocosMessage) {

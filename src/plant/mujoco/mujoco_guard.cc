@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -71,6 +72,27 @@ bool GuardedStep(const mjModel* m, mjData* d, std::string* error) {
   return TryMujoco([m, d] { mj_step(m, d); }, error);
 }
 
+bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error) {
+  if (m->opt.integrator == mjINT_IMPLICIT || (m->opt.enableflags & mjENBL_FWDINV) != 0)
+    return GuardedStep(m, d, error);
+  return TryMujoco(
+      [m, d, valid] {
+        // mj_step's pipeline (engine_forward.c): check, forward, check, integrate.
+        const int resets = d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number;
+        mj_checkPos(m, d);
+        mj_checkVel(m, d);
+        const bool reset =
+            d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number != resets;
+        mj_forwardSkip(m, d, reset ? mjSTAGE_NONE : valid, /*skipsensor=*/1);
+        mj_checkAcc(m, d);
+        if (m->opt.integrator == mjINT_RK4)
+          mj_RungeKutta(m, d, 4);
+        else
+          mj_Euler(m, d);
+      },
+      error);
+}
+
 bool GuardedForward(const mjModel* m, mjData* d, std::string* error) {
   return TryMujoco([m, d] { mj_forward(m, d); }, error);
 }
@@ -126,10 +148,55 @@ std::string OneLineMessage(const char* text) {
 
 }  // namespace
 
+namespace {
+
+// Models compiled in this process, by name and text (a model is compiled from its text alone,
+// through a private VFS): a sweep's tasks, a benchmark's rounds and the plant's write-back check
+// of a model seen before take a copy instead of compiling again.
+struct CompiledModel {
+  std::string key;
+  std::shared_ptr<const mjModel> model;
+};
+constexpr std::size_t kCompileCacheSize = 8;
+std::mutex g_compile_mutex;
+std::deque<CompiledModel> g_compiled;
+
+std::string CompileKey(const std::string& xml, const std::string& name) {
+  return name + '\0' + xml;
+}
+
+mjModel* CopyCompiled(const std::string& key, const std::string& who) {
+  std::shared_ptr<const mjModel> hit;
+  {
+    std::lock_guard<std::mutex> lock(g_compile_mutex);
+    for (const CompiledModel& c : g_compiled)
+      if (c.key == key) hit = c.model;
+  }
+  if (!hit) return nullptr;
+  mjModel* m = nullptr;
+  const mjModel* from = hit.get();
+  CallMujoco(who + ": mj_copyModel", [from, &m] { m = mj_copyModel(nullptr, from); });
+  return m;
+}
+
+void KeepCompiled(std::string key, const mjModel* m, const std::string& who) {
+  mjModel* copy = nullptr;
+  CallMujoco(who + ": mj_copyModel", [m, &copy] { copy = mj_copyModel(nullptr, m); });
+  std::shared_ptr<const mjModel> kept(
+      copy, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  std::lock_guard<std::mutex> lock(g_compile_mutex);
+  if (g_compiled.size() >= kCompileCacheSize) g_compiled.pop_front();
+  g_compiled.push_back({std::move(key), std::move(kept)});
+}
+
+}  // namespace
+
 mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
                              const std::string& shown) {
   const std::string who = shown.empty() ? name : shown;
   if (xml.empty()) throw InputError(who + ": the model is empty");
+  const std::string key = CompileKey(xml, name);
+  if (mjModel* m = CopyCompiled(key, who)) return m;
   if (xml.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
     throw InputError(who + ": the model is too large");
   // mjVFS is about 2 MB in 2.2.2: keep it off the stack.
@@ -157,6 +224,12 @@ mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
   if (!m)
     throw InputError(who + ": MuJoCo rejected the model: " +
                      (err[0] ? OneLineMessage(err) : std::string("no reason given")));
+  try {
+    KeepCompiled(key, m, who);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
   return m;
 }
 

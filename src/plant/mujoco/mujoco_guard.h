@@ -56,6 +56,15 @@ void CallMujoco(const std::string& what, F&& f) {
 bool GuardedStep(const mjModel* m, mjData* d, std::string* error);
 bool GuardedForward(const mjModel* m, mjData* d, std::string* error);
 
+// One physics step, to the same state as mj_step, for a caller that reads sensors itself with
+// a forward pass: the stages up to and including `valid` (an mjtStage: mjSTAGE_NONE, _POS or
+// _VEL) are taken as already computed for the current state and inputs (by mj_forward at this
+// state, with nothing those stages read changed since), and sensors are not evaluated, so
+// sensordata keeps its values. mj_step's checks run as in mj_step; a check that resets the
+// state recomputes every stage. Euler and RK4; the implicit integrator (whose step 2.2.2 does
+// not export) runs mj_step.
+bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error);
+
 // Guarded allocation and set-up calls; a MuJoCo error throws MujocoError naming model_name.
 mjData* MakeData(const mjModel* m, const std::string& model_name);
 void SetConst(mjModel* m, mjData* d, const std::string& model_name);
@@ -74,7 +83,8 @@ std::string FirstDivergenceWarning(const mjData* d);
 // Loads MJCF from a string (as if it were the file `name`); throws InputError "<shown>: ..."
 // with MuJoCo's message on one line on failure (shown defaults to name). Thread-safe: the text
 // goes through a private VFS, every MuJoCo call runs under the error guard, and MuJoCo
-// serialises its parser internally.
+// serialises its parser internally. The process keeps the last 8 compiles by name and text, and
+// a text compiled before is copied (mj_copyModel) instead of compiled again.
 mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
                              const std::string& shown = "");
 

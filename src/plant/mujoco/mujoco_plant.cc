@@ -46,6 +46,31 @@ constexpr double kMaxSpeed = 100.0;  // [m/s or rad/s]
 
 }  // namespace
 
+StepInputs::StepInputs(const mjModel* m, bool with_model)
+    : nu(m->nu),
+      nv(m->nv),
+      nmocap3(3 * m->nmocap),
+      njnt(with_model ? m->njnt : 0),
+      nq(with_model ? m->nq : 0) {}
+
+void StepInputs::Append(const mjModel* m, const mjData* d, std::vector<mjtNum>* out) const {
+  out->insert(out->end(), d->ctrl, d->ctrl + nu);
+  out->insert(out->end(), d->qfrc_applied, d->qfrc_applied + nv);
+  out->insert(out->end(), d->mocap_pos, d->mocap_pos + nmocap3);
+  out->insert(out->end(), d->qacc_warmstart, d->qacc_warmstart + nv);
+  out->insert(out->end(), m->jnt_stiffness, m->jnt_stiffness + njnt);
+  out->insert(out->end(), m->qpos_spring, m->qpos_spring + nq);
+}
+
+void StepInputs::Apply(const mjtNum* r, mjModel* m, mjData* d) const {
+  mju_copy(d->ctrl, r, nu);
+  mju_copy(d->qfrc_applied, r += nu, nv);
+  mju_copy(d->mocap_pos, r += nv, nmocap3);
+  mju_copy(d->qacc_warmstart, r += nmocap3, nv);
+  mju_copy(m->jnt_stiffness, r += nv, njnt);
+  mju_copy(m->qpos_spring, r += njnt, nq);
+}
+
 int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string& model_name) {
   const int id = mj_name2id(m, type, name);
   if (id < 0)
@@ -119,6 +144,7 @@ void MujocoPlant::FinishModel(const std::string& runtime_note) {
   model_xml_ = xml;
   m_ = std::move(done);
   d_.reset(MakeData(m_.get(), model_name_));
+  forward_current_ = false;
   base_.reset();
 }
 
@@ -130,10 +156,12 @@ void MujocoPlant::ReplaceModel(mjModel* m) {
   mjData* d = MakeData(m, model_name_);
   m_ = std::move(owned);
   d_.reset(d);
+  forward_current_ = false;
 }
 
 bool MujocoPlant::ForwardAndRead(double x_path_m, std::string* reason) {
-  if (!GuardedForward(m_.get(), d_.get(), reason)) return false;
+  forward_current_ = GuardedForward(m_.get(), d_.get(), reason);
+  if (!forward_current_) return false;
   // The contact force on the workpiece in world coordinates: the contact frame's rows are the
   // normal (from geom1 to geom2) and two tangents; the force pushes geom2 along the normal.
   // f_true_N sums its component along −z (the controlled direction), f_normal_N_ the normal
@@ -174,8 +202,15 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
   for (int i = 0; i < n_sub_; ++i) {
     const double t = TickTime(k, period_s_) + i * dt;
     BeforeStep(t, x_c_m, z_c_m, path.x_m + path.speed_m_per_s * (i * dt));
+    if (steps_) RecordedInputs().Append(m_.get(), d_.get(), steps_);
+    const bool reuse = i == 0 && forward_current_ && reuse_forward_;
+    forward_current_ = false;
     std::string err;
-    if (!GuardedStep(m_.get(), d_.get(), &err)) {
+    const bool stepped = reuse_forward_
+                             ? GuardedStepFrom(m_.get(), d_.get(),
+                                               reuse ? BeforeStepChanges() - 1 : mjSTAGE_NONE, &err)
+                             : GuardedStep(m_.get(), d_.get(), &err);
+    if (!stepped) {
       r.ok = false;
       r.reason = "MuJoCo error: " + err;
       return r;

@@ -27,6 +27,19 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const std::string
 // mass_kg (call mj_setConst afterwards).
 void SetSubtreeMass(mjModel* m, int body, double mass_kg);
 
+// What a physics step of a plant reads besides the state, as MujocoPlant::RecordSteps records
+// it: ctrl (nu), qfrc_applied (nv), mocap_pos (3 nmocap), qacc_warmstart (nv) and, for a plant
+// that changes its model as it goes (with_model: BeforeStepChanges() <= mjSTAGE_VEL),
+// jnt_stiffness (njnt) and qpos_spring (nq). Apply() writes one record back: a raw mj_step loop
+// that applies every record before its step simulates the plant's run bit for bit.
+struct StepInputs {
+  StepInputs(const mjModel* m, bool with_model);
+  int size() const { return nu + 2 * nv + nmocap3 + njnt + nq; }
+  void Append(const mjModel* m, const mjData* d, std::vector<mjtNum>* out) const;
+  void Apply(const mjtNum* record, mjModel* m, mjData* d) const;
+  int nu, nv, nmocap3, njnt, nq;
+};
+
 // A plant's model, from MJCF text to what is simulated (see plant/mujoco/mjcf_writeback.h): the
 // constructor compiles the base MJCF; the subclass writes the scenario's parameters into m()
 // and calls FinishModel(), which writes them back into the text at full precision, compiles
@@ -53,11 +66,27 @@ class MujocoPlant : public Plant {
   // keeps its element ids); throws InputError otherwise.
   void ReplaceModel(mjModel* m);
 
+  // Instruments, for forcebench bench and the tests: while sink is set, every physics step
+  // appends what it steps with to *sink (StepInputs' layout); reuse_forward(false) steps every
+  // substep with plain mj_step instead of reusing the forward pass at t_k (BeforeStepChanges),
+  // which must give the same run bit for bit.
+  void RecordSteps(std::vector<mjtNum>* sink) { steps_ = sink; }
+  void set_reuse_forward(bool on) { reuse_forward_ = on; }
+  // The layout of one recorded step of this plant.
+  StepInputs RecordedInputs() const {
+    return StepInputs(m_.get(), BeforeStepChanges() <= mjSTAGE_VEL);
+  }
+
  protected:
   // Called once at the start of each tick with the new command, before its substeps.
   virtual void BeginTick(Tick /*k*/, double /*x_c_m*/, double /*z_c_m*/) {}
   // Called before every physics step with the time at the start of that step.
   virtual void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) = 0;
+  // The earliest MuJoCo stage whose inputs BeforeStep changes (see Workpiece::ChangedStage;
+  // setting ctrl changes mjSTAGE_ACC's). The first step of a tick reuses the stages before it
+  // from the forward pass that read t_k, so reading the state costs no second position and
+  // velocity pass, and the result is the same bit for bit.
+  virtual mjtStage BeforeStepChanges() const = 0;
   // Fills reading_.x_m/z_m and the extras after a forward pass.
   virtual void AfterForward(double x_path_m) = 0;
 
@@ -99,6 +128,9 @@ class MujocoPlant : public Plant {
   int n_sub_;
   std::vector<char> is_tool_geom_, is_workpiece_geom_;  // by geom id
   double f_normal_N_ = 0.0;
+  bool reuse_forward_ = true;
+  std::vector<mjtNum>* steps_ = nullptr;
+  bool forward_current_ = false;  // d_ holds a forward pass at its state (ForwardAndRead)
   int sensor_adr_ = -1, site_id_ = -1, sensed_body_ = -1;
 };
 

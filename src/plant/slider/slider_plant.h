@@ -77,6 +77,8 @@ class SliderPlant final : public MujocoPlant {
  protected:
   void BeginTick(Tick k, double x_c_m, double z_c_m) override;
   void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) override;
+  // The servo sets ctrl only; the workpiece says what it changes.
+  mjtStage BeforeStepChanges() const override { return workpiece_->ChangedStage(); }
   void AfterForward(double x_path_m) override;
 
  private:

@@ -138,6 +138,8 @@ class SpringPlate final : public Workpiece {
   const MjcfFragment& Fragment() const override { return fragment_; }
   void Bind(mjModel* m, const std::string& model_name) override;
   void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const override;
+  // k_e(t) and the rest height are passive-force inputs.
+  mjtStage ChangedStage() const override { return mjSTAGE_VEL; }
   void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
   std::string ShapePointer() const override { return "/workpiece/profile"; }
   // plate_z_m (the plate off its rest position), then kShape: surface_z_m (the top face under

@@ -1,7 +1,11 @@
 #include "plant/tape/tape_rest_pose.h"
 
 #include <cmath>
+#include <deque>
+#include <mutex>
+#include <utility>
 
+#include "plant/mujoco/model_files.h"
 #include "plant/mujoco/mujoco_guard.h"
 
 namespace fb {
@@ -9,6 +13,26 @@ namespace {
 
 void Kinematics(const mjModel* m, mjData* d) {
   CallMujoco("tape-probe.xml: mj_kinematics", [m, d] { mj_kinematics(m, d); });
+}
+
+StandaloneOptions StandaloneFor(const TapeSettleOptions& o, bool gravity = true) {
+  StandaloneOptions so;
+  so.timestep_s = o.timestep_s;
+  so.integrator = o.integrator;
+  so.gravity = gravity;
+  return so;
+}
+
+// Rest poses already settled in this process, by what they depend on (ComputeTapeRestPose): a
+// sweep's tasks on one tape, or a benchmark's rounds, settle it once.
+constexpr std::size_t kRestPoseCacheSize = 16;
+std::mutex& RestPoseCacheMutex() {
+  static std::mutex m;
+  return m;
+}
+std::deque<std::pair<std::string, TapeRestPose>>& RestPoseCache() {
+  static std::deque<std::pair<std::string, TapeRestPose>> cache;
+  return cache;
 }
 
 }  // namespace
@@ -41,10 +65,7 @@ void TapeSim::SetDampingCoefficient(double beta) {
 TapeSim MakeTapeSim(const TapeParams& p, bool gravity, const TapeSettleOptions& o,
                     const std::string& extra_worldbody,
                     const std::vector<std::string>& tool_geoms) {
-  StandaloneOptions so;
-  so.timestep_s = o.timestep_s;
-  so.integrator = o.integrator;
-  so.gravity = gravity;
+  StandaloneOptions so = StandaloneFor(o, gravity);
   so.extra_worldbody = extra_worldbody;
   TapeSim s;
   s.m.reset(LoadModelFromString(StandaloneTapeMjcf(BuildTapeFragment(p, tool_geoms), so),
@@ -92,12 +113,13 @@ SettleResult SettleTape(TapeSim& s, double a_m, double force_N, const TapeSettle
   return r;
 }
 
-TapeRestPose ComputeTapeRestPose(const TapeParams& p, const TapeSettleOptions& o) {
+namespace {
+
+// The settle itself: the tape alone under gravity, damped by beta × stiffness.
+TapeRestPose SettleRestPose(const TapeParams& p, const TapeSettleOptions& o, double beta) {
   TapeRestPose pose;
   TapeSim s = MakeTapeSim(p, /*gravity=*/true, o);
-  TapeParams settle = p;
-  settle.damping_ratio = o.settle_damping_ratio;
-  s.SetDampingCoefficient(settle.StiffnessDampingCoefficient_s());
+  s.SetDampingCoefficient(beta);
   const double a = p.support == TapeSupport::kClamped ? 0.5 * p.length_m : p.length_m;
   const SettleResult r = SettleTape(s, a, 0.0, o);
   pose.sag_m = r.deflection_m;
@@ -107,6 +129,30 @@ TapeRestPose ComputeTapeRestPose(const TapeParams& p, const TapeSettleOptions& o
     pose.qpos.push_back(s.d->qpos[s.m->jnt_qposadr[j]]);
   }
   pose.warnings = s.warnings;
+  return pose;
+}
+
+}  // namespace
+
+TapeRestPose ComputeTapeRestPose(const TapeParams& p, const TapeSettleOptions& o) {
+  TapeParams settle = p;
+  settle.damping_ratio = o.settle_damping_ratio;
+  const double beta = settle.StiffnessDampingCoefficient_s();
+  // What the settle depends on, all of it: the standalone model's text, the damping it settles
+  // with and the options.
+  const std::string key = StandaloneTapeMjcf(BuildTapeFragment(p, {}), StandaloneFor(o)) + "\n" +
+                          MjcfNumber(beta) + " " + MjcfNumber(o.max_settle_s) + " " +
+                          MjcfNumber(o.settle_tolerance);
+  {
+    std::lock_guard<std::mutex> lock(RestPoseCacheMutex());
+    for (const auto& [k, pose] : RestPoseCache())
+      if (k == key) return pose;
+  }
+  TapeRestPose pose = SettleRestPose(p, o, beta);
+  std::lock_guard<std::mutex> lock(RestPoseCacheMutex());
+  auto& cache = RestPoseCache();
+  if (cache.size() >= kRestPoseCacheSize) cache.pop_front();
+  cache.emplace_back(key, pose);
   return pose;
 }
 

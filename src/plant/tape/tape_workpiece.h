@@ -46,6 +46,10 @@ class TapeWorkpiece final : public Workpiece {
   // Finds the tape, checks the path against the tape's ends and tabulates the rest surface.
   void Bind(mjModel* m, const std::string& model_name) override;
   void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const override;
+  // The moving stage is a mocap body; the other supports do not change.
+  mjtStage ChangedStage() const override {
+    return params_.support == TapeSupport::kMovingElastic ? mjSTAGE_POS : mjSTAGE_ACC;
+  }
   void ResetState(const mjModel* m, mjData* d) const override;
   void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
   std::string ShapePointer() const override { return "/workpiece/top_z_m"; }
