@@ -21,6 +21,7 @@ void AddCompareCommand(CLI::App& app, int* exit_code);
 void AddSweepCommand(CLI::App& app, int* exit_code);
 void AddCheckControllerCommand(CLI::App& app, int* exit_code);
 void AddTuneCommand(CLI::App& app, int* exit_code);
+void AddBenchCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
 // True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a

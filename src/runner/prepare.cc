@@ -21,6 +21,7 @@ PreparedRun::~PreparedRun() = default;
 
 const Scenario& PreparedRun::scenario() const { return impl_->scenario; }
 const RunEstimate& PreparedRun::estimate() const { return impl_->estimate; }
+Plant& PreparedRun::plant() { return *impl_->plant; }
 
 double RunEstimate::DiskBytes(bool with_frames) const {
   return csv_bytes + kSmallFilesBytes + key_frames_bytes + (with_frames ? frames_bytes : 0.0);

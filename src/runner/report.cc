@@ -187,6 +187,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   m["context"] = c;
   ordered_json timing;
   timing["wall_time_s"] = r.timing.wall_time_s;
+  timing["cpu_time_s"] = r.timing.cpu_time_s;
   timing["steps_per_second"] = r.timing.steps_per_second;
   timing["real_time_factor"] = r.timing.real_time_factor;
   if (r.key_frames_status == "written") timing["key_frames_wall_time_s"] = r.key_frames.wall_time_s;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 #include <thread>
 
@@ -29,6 +30,12 @@ const char* OutcomeName(Outcome o) {
       return "interrupted";
   }
   return "?";
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0.0;
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 namespace {
@@ -122,6 +129,7 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   plant.Reset();
   const double z_d = plant.InitialZ();
   const auto t_start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   long long steps = 0;
   const Tick progress_every = std::max<Tick>(1, ticks / 100);
 
@@ -184,6 +192,7 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   }
   r.timing.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  r.timing.cpu_time_s = ThreadCpuSeconds() - cpu_start;
   r.timing.physics_steps = steps;
   if (r.timing.wall_time_s > 0) {
     r.timing.steps_per_second = static_cast<double>(steps) / r.timing.wall_time_s;

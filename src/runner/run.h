@@ -77,8 +77,12 @@ struct TelemetryStats {
 
 // Wall-clock facts of a run; they differ between two runs of the same scenario and are kept
 // apart from everything else (metrics.json's "timing" block).
+// CPU time of the calling thread [s] (CLOCK_THREAD_CPUTIME_ID).
+double ThreadCpuSeconds();
+
 struct RunTiming {
   double wall_time_s = 0.0;  // the simulation loop
+  double cpu_time_s = 0.0;   // the simulation loop's CPU time on its thread
   long long physics_steps = 0;
   double steps_per_second = 0.0;
   double real_time_factor = 0.0;  // simulated seconds per wall second
@@ -112,6 +116,7 @@ struct RunResult {
 };
 
 class PreparedRunImpl;
+class Plant;
 
 // A scenario whose plant, controller and sensor are built and checked: reachability of the
 // arm's path, model files and names, frame settings. Movable, not copyable; simulated once.
@@ -123,6 +128,8 @@ class PreparedRun {
 
   const Scenario& scenario() const;
   const RunEstimate& estimate() const;
+  // The plant built for the run, for instruments (forcebench bench).
+  Plant& plant();
 
  private:
   friend PreparedRun Prepare(const Scenario& s);

@@ -1,0 +1,172 @@
+// forcebench bench [SCENARIO...] : the harness against MuJoCo alone (runner/bench.h).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+#include "core/text.h"
+#include "record/result_folder.h"
+#include "runner/bench.h"
+
+extern char** environ;
+
+namespace fb {
+namespace {
+
+// One of each plant, from the shipped suites: the slider on the plane, the arm on the sine
+// plate, the arm on the clamped tape (shortened as scenarios/tune/ shortens it: contact 0-10 s,
+// tracking 10-22 s).
+struct DefaultRun {
+  const char* file;
+  const char* run;
+  std::vector<std::string> sets;
+};
+const std::vector<DefaultRun>& Defaults() {
+  static const std::vector<DefaultRun> kDefaults = {
+      {"scenarios/paper-sim/plane.json", "sim-slider-plane-dahi-exp", {}},
+      {"scenarios/arm-sim/sine.json", "sim-arm-sine-dahi-exp", {}},
+      {"scenarios/paper-exp/clamped.json",
+       "exp-clamped-dahi-exp",
+       {"/task/duration_s=22", "/task/tracking_start_s=10"}},
+  };
+  return kDefaults;
+}
+
+struct Job {
+  Scenario scenario;
+  std::vector<std::string> sets;  // what loaded it, for the RSS run
+};
+
+std::string DurationSet(double s) { return "/task/duration_s=" + NumberText(s, 17); }
+
+// Peak RSS [MB] of `forcebench run` of this one run without key frames, in a process of its
+// own; -1 (and a note on stderr) when it cannot be measured.
+double PeakRssMb(const Job& job) {
+  namespace fs = std::filesystem;
+  char tmpl[] = "/tmp/forcebench-bench-XXXXXX";
+  if (!mkdtemp(tmpl)) return -1.0;
+  const std::string out = tmpl;
+  std::vector<std::string> args = {
+      "/proc/self/exe", "run", job.scenario.source, "--only", job.scenario.name, "--out", out, "-q",
+      "--no-key-frames"};
+  for (const std::string& s : job.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  double mb = -1.0;
+  if (err == 0) {
+    int status = 0;
+    rusage ru{};
+    if (wait4(pid, &status, 0, &ru) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      mb = static_cast<double>(ru.ru_maxrss) * 1024.0 / 1e6;  // ru_maxrss is in KiB; MB
+  }
+  std::error_code ec;
+  fs::remove_all(out, ec);
+  if (mb < 0)
+    std::fprintf(stderr, "forcebench bench: %s: the peak RSS run did not complete\n",
+                 job.scenario.name.c_str());
+  return mb;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app, int* exit_code) {
+  struct Args {
+    std::vector<std::string> scenarios, sets, only;
+    int rounds = 5;
+    double duration_s = 0.0;
+    std::string json;
+    bool no_rss = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Time the harness against a raw mj_step loop on the same model and commands; print the "
+      "ratio, steps per second, real-time factor and peak RSS");
+  cmd->add_option("scenarios", args->scenarios,
+                  "scenario files or folders (default: one run of each plant from the shipped "
+                  "suites: sim-slider-plane-dahi-exp, sim-arm-sine-dahi-exp, and "
+                  "exp-clamped-dahi-exp shortened to 22 s)");
+  AddPresetsOption(cmd);
+  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable");
+  cmd->add_option("--only", args->only, "bench only the runs matching this shell pattern");
+  cmd->add_option("--rounds", args->rounds, "timed rounds, each a harness and a raw loop")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--duration", args->duration_s,
+                  "simulate this long instead of each scenario's /task/duration_s [s]")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--json", args->json,
+                  "also write the results as JSON in Google Benchmark's layout ('-': stdout)");
+  cmd->add_flag("--no-rss", args->no_rss, "do not measure peak RSS (one more run per scenario)");
+  cmd->callback([args, exit_code] {
+    std::vector<Job> jobs;
+    auto add = [&](const std::vector<std::string>& paths, std::vector<std::string> sets,
+                   const std::vector<std::string>& only) {
+      for (Scenario& s : LoadAll(paths, sets, only)) jobs.push_back({std::move(s), sets});
+    };
+    if (args->scenarios.empty()) {
+      for (const DefaultRun& d : Defaults()) {
+        if (!std::filesystem::is_regular_file(d.file))
+          throw InputError(std::string(d.file) +
+                           ": not found; forcebench bench without scenarios benches the shipped "
+                           "suites' runs from the source folder (or name scenarios)");
+        std::vector<std::string> sets = d.sets;
+        sets.insert(sets.end(), args->sets.begin(), args->sets.end());
+        if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
+        add({d.file}, sets, args->only.empty() ? std::vector<std::string>{d.run} : args->only);
+      }
+    } else {
+      std::vector<std::string> sets = args->sets;
+      if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
+      add(ExpandScenarioPaths(args->scenarios), sets, args->only);
+    }
+    BenchOptions o;
+    o.rounds = args->rounds;
+    // Peak RSS first: a child's ru_maxrss includes what this process held when it started
+    // the child (Linux keeps the pre-exec high-water mark), so it is measured before the
+    // benchmark holds its recordings.
+    std::vector<double> rss(jobs.size(), -1.0);
+    if (!args->no_rss)
+      for (std::size_t i = 0; i < jobs.size(); ++i) rss[i] = PeakRssMb(jobs[i]);
+    std::vector<BenchRun> runs;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      std::fprintf(stderr, "bench: %s (%d rounds)\n", jobs[i].scenario.name.c_str(), o.rounds);
+      runs.push_back(BenchScenario(jobs[i].scenario, o));
+      runs.back().peak_rss_mb = rss[i];
+    }
+    std::printf("%s", BenchTable(runs).c_str());
+    std::printf(
+        "harness/raw: CPU time of the harness's loop over a raw mj_step loop on the same "
+        "compiled model, initial state and ctrl sequence, per interleaved round; RTF: simulated "
+        "s per CPU s; peak RSS: a forcebench run of it without key frames\n");
+    if (!args->json.empty()) {
+      const std::string text = BenchJson(runs, o).dump(2) + "\n";
+      if (args->json == "-") {
+        std::printf("%s", text.c_str());
+      } else {
+        WriteFileAtomic(args->json, text);
+      }
+    }
+    *exit_code = kExitOk;
+  });
+}
+
+}  // namespace fb
