@@ -123,8 +123,11 @@ TEST(Bench, CliPrintsTheTableAndWritesGoogleBenchmarkJson) {
 }
 
 TEST(Bench, BadOptionsAreOneLineAndExitTwo) {
-  for (const char* args : {"bench --rounds 0", "bench --duration -1",
-                           "bench scenarios/paper-sim/plane.json --only 'nothing-*'"}) {
+  for (const char* args :
+       {"bench --rounds 0", "bench --duration -1",
+        "bench scenarios/paper-sim/plane.json --only 'nothing-*'",
+        "bench scenarios/paper-sim/plane.json --only '*-hi' --json /nonexistent-folder/b.json",
+        "bench scenarios/paper-sim/plane.json --only '*-hi' --json scenarios"}) {
     SCOPED_TRACE(args);
     const auto r = test::RunCli(args);
     EXPECT_EQ(r.exit_code, 2);

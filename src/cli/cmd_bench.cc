@@ -65,6 +65,7 @@ double PeakRssMb(const Job& job) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
@@ -83,6 +84,19 @@ double PeakRssMb(const Job& job) {
     std::fprintf(stderr, "forcebench bench: %s: the peak RSS run did not complete\n",
                  job.scenario.name.c_str());
   return mb;
+}
+
+// --json PATH must be writable before minutes of benchmarking, not after.
+void CheckJsonPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("--json " + path + ": is a folder, not a file");
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  if (!fs::is_directory(dir, ec))
+    throw InputError("--json " + path + ": the folder " + dir + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw InputError("--json " + path + ": the folder " + dir + " is not writable");
 }
 
 }  // namespace
@@ -138,6 +152,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
       if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
       add(ExpandScenarioPaths(args->scenarios), sets, args->only);
     }
+    if (!args->json.empty() && args->json != "-") CheckJsonPath(args->json);
     BenchOptions o;
     o.rounds = args->rounds;
     // Peak RSS first: a child's ru_maxrss includes what this process held when it started
@@ -149,14 +164,23 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
     std::vector<BenchRun> runs;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       std::fprintf(stderr, "bench: %s (%d rounds)\n", jobs[i].scenario.name.c_str(), o.rounds);
-      runs.push_back(BenchScenario(jobs[i].scenario, o));
+      try {
+        runs.push_back(BenchScenario(jobs[i].scenario, o));
+      } catch (const BenchRunFailed& e) {
+        std::fprintf(stderr, "forcebench: bench: %s\n", OneLine(e.what()).c_str());
+        *exit_code = kExitRunFailed;
+        return;
+      }
       runs.back().peak_rss_mb = rss[i];
     }
-    std::printf("%s", BenchTable(runs).c_str());
-    std::printf(
-        "harness/raw: CPU time of the harness's loop over a raw mj_step loop on the same "
-        "compiled model, initial state and ctrl sequence, per interleaved round; RTF: simulated "
-        "s per CPU s; peak RSS: a forcebench run of it without key frames\n");
+    // With the JSON on stdout, the table goes to stderr.
+    FILE* table = args->json == "-" ? stderr : stdout;
+    std::fprintf(table, "%s", BenchTable(runs).c_str());
+    std::fprintf(
+        table,
+        "harness/raw: CPU time of the harness's loop over a raw mj_step loop replaying every "
+        "step's inputs on the same compiled model from the same state, per interleaved round; "
+        "RTF: simulated s per CPU s; peak RSS: a forcebench run of it without key frames\n");
     if (!args->json.empty()) {
       const std::string text = BenchJson(runs, o).dump(2) + "\n";
       if (args->json == "-") {

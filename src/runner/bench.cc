@@ -52,9 +52,9 @@ RunResult HarnessRound(PreparedRun& p, std::vector<mjtNum>* records) {
   RunResult r = Simulate(p, opt);
   plant.RecordSteps(nullptr);
   if (r.outcome != Outcome::kCompleted)
-    throw std::runtime_error(s.name + ": the run did not complete (" +
-                             std::string(OutcomeName(r.outcome)) + ": " + r.reason +
-                             "); forcebench bench times completed runs only");
+    throw BenchRunFailed(s.name + ": the run did not complete (" +
+                         std::string(OutcomeName(r.outcome)) + ": " + r.reason +
+                         "); forcebench bench times completed runs only");
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,8 +49,14 @@ struct BenchRun {
   double RawMedianCpu_s() const;
 };
 
+// A benchmarked run that did not complete (diverged, interrupted, invalid output).
+class BenchRunFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Benchmarks s (Prepare'd afresh for every round; nothing is written). Throws InputError as
-// Prepare does, and std::runtime_error when the harness does not complete the run.
+// Prepare does, and BenchRunFailed when the harness does not complete the run.
 BenchRun BenchScenario(const Scenario& s, const BenchOptions& o);
 
 // The raw loop: mj_step on a copy of m from start, applying record i (StepInputs::Apply) before
