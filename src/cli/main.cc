@@ -20,6 +20,7 @@
 #include "core/build_info.h"
 #include "core/errors.h"
 #include "core/text.h"
+#include "plant/mujoco/model_files.h"
 #include "record/renderer.h"
 
 namespace {
@@ -82,10 +83,8 @@ int Run(CLI::App& app, int argc, char** argv, const int& exit_code) {
 // for --version: it opens the rendering module to tell (a build with rendering whose module
 // cannot be opened says "rendering: none (why)").
 std::string VersionText() {
-  const int v = mj_version();
   const bool can = fb::RenderingAvailable();
-  return std::string("forcebench ") + fb::kVersion + " (MuJoCo " + std::to_string(v / 100) + "." +
-         std::to_string(v / 10 % 10) + "." + std::to_string(v % 10) +
+  return std::string("forcebench ") + fb::kVersion + " (MuJoCo " + fb::MujocoVersionText() +
          ", rendering: " + (can ? "OSMesa" : "none") +
          (!can && FB_HAVE_RENDER ? " (" + fb::RenderingUnavailableReason() + ")" : "") + ")";
 }

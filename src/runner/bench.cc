@@ -10,11 +10,11 @@
 #include <ctime>
 #include <fstream>
 #include <memory>
-#include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "core/build_info.h"
+#include "plant/mujoco/model_files.h"
 #include "plant/mujoco/mujoco_guard.h"
 #include "plant/mujoco/mujoco_plant.h"
 #include "runner/run.h"
@@ -98,7 +98,7 @@ nlohmann::ordered_json Caches() {
       at = end + 1;
     }
     nlohmann::ordered_json c;
-    c["type"] = type == "Unified" ? "Unified" : type;
+    c["type"] = type;
     c["level"] = std::atoi(ReadFirstLine(dir + "level").c_str());
     c["size"] = bytes;
     c["num_sharing"] = sharing;
@@ -144,9 +144,7 @@ nlohmann::ordered_json Context(const BenchOptions& o) {
   c["library_build_type"] = build;
   c["forcebench_version"] = kVersion;
   c["git_revision"] = GitRevision();
-  const int v = mj_version();
-  c["mujoco_version"] =
-      std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+  c["mujoco_version"] = MujocoVersionText();
   c["rounds"] = o.rounds;
   c["ratio"] = "harness / raw CPU time of the loop, per interleaved round";
   return c;

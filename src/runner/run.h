@@ -75,11 +75,11 @@ struct TelemetryStats {
   SeriesStats approach, contact, tracking;
 };
 
-// Wall-clock facts of a run; they differ between two runs of the same scenario and are kept
-// apart from everything else (metrics.json's "timing" block).
 // CPU time of the calling thread [s] (CLOCK_THREAD_CPUTIME_ID).
 double ThreadCpuSeconds();
 
+// Wall-clock facts of a run; they differ between two runs of the same scenario and are kept
+// apart from everything else (metrics.json's "timing" block).
 struct RunTiming {
   double wall_time_s = 0.0;  // the simulation loop
   double cpu_time_s = 0.0;   // the simulation loop's CPU time on its thread

@@ -61,6 +61,11 @@ std::string MjcfNumber(double v) {
   return buf;
 }
 
+std::string MujocoVersionText() {
+  const int v = mj_version();
+  return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+}
+
 int IntegratorFromName(const std::string& name) {
   if (name == "Euler") return mjINT_EULER;
   if (name == "RK4") return mjINT_RK4;

@@ -18,6 +18,9 @@ std::string ReadModelFile(const std::string& file);
 // Text of v that MuJoCo's parser reads back as exactly the same double (%.17g).
 std::string MjcfNumber(double v);
 
+// The MuJoCo library's version as "2.2.2" (mj_version() is 222).
+std::string MujocoVersionText();
+
 // mjINT_EULER etc. from "Euler" | "RK4" | "implicit".
 int IntegratorFromName(const std::string& name);
 
