@@ -13,6 +13,13 @@ option(FB_WERROR "Treat warnings in forcebench's own code as errors" ON)
 option(FB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FB_BUILD_TESTS "Build the tests" ON)
 option(FB_FUZZ "Build the libFuzzer target scenario_fuzz (clang only; scripts/fuzz.sh)" OFF)
+# Each target's sources compiled in batches of 8 (one translation unit each): the heavy headers
+# (MuJoCo, Eigen, nlohmann-json, CLI11) are parsed once a batch, which roughly halves a clean
+# build. OFF compiles file by file (quicker incremental rebuilds, and it shows a file that lacks
+# an include another file of its batch brought in).
+option(FB_UNITY_BUILD "Compile each target's sources in batches (CMake unity build)" ON)
+set(CMAKE_UNITY_BUILD ${FB_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

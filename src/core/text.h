@@ -18,6 +18,9 @@ inline std::string NumberText(double v, int precision = 6) {
   return os.str();
 }
 
+// Four significant digits: a value quoted in a message about a range or a limit.
+inline std::string ShortNumber(double v) { return NumberText(v, 4); }
+
 // True when s is well-formed UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
 bool IsValidUtf8(std::string_view s);
 

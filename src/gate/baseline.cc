@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/text.h"
+#include "gate/json_read.h"
 
 namespace fb::gate {
 namespace {
@@ -16,32 +17,6 @@ using nlohmann::json;
 
 constexpr int kBaselineSchema = 1;
 constexpr const char* kBaselineKind = "forcebench-baseline";
-
-std::string Tok(const std::string& key) {  // RFC 6901 escaping of one token
-  std::string out;
-  for (char c : key)
-    out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-  return out;
-}
-
-void OnlyKeys(const json& j, const std::set<std::string>& allowed, const std::string& src,
-              const std::string& at) {
-  for (const auto& [k, v] : j.items())
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputErrorAt(src, at + "/" + Tok(k), "unknown key (allowed: " + list + ")");
-    }
-}
-
-const json& Object(const json& parent, const std::string& key, const std::string& src,
-                   const std::string& at) {
-  if (!parent.contains(key)) throw InputErrorAt(src, at + "/" + key, "missing (an object)");
-  const json& j = parent.at(key);
-  if (!j.is_object())
-    throw InputErrorAt(src, at + "/" + key, "expected an object, got " + j.dump());
-  return j;
-}
 
 double NonNegative(const json& j, const std::string& src, const std::string& at) {
   if (!j.is_number() || !std::isfinite(j.get<double>()) || j.get<double>() < 0)
@@ -212,7 +187,7 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   if (tol.contains("metrics")) {
     const json& m = Object(tol, "metrics", src, "/tolerances");
     for (const auto& [ptr, t] : m.items()) {
-      const std::string at = "/tolerances/metrics/" + Tok(ptr);
+      const std::string at = "/tolerances/metrics/" + PointerToken(ptr);
       CheckGatedPointer(ptr, src, at);
       b.tolerances.metrics[ptr] = ApplyTolerance(b.tolerances.fallback, t, src, at);
     }
@@ -220,11 +195,11 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   if (tol.contains("runs")) {
     const json& r = Object(tol, "runs", src, "/tolerances");
     for (const auto& [run, per] : r.items()) {
-      const std::string at = "/tolerances/runs/" + Tok(run);
+      const std::string at = "/tolerances/runs/" + PointerToken(run);
       if (!per.is_object()) throw InputErrorAt(src, at, "expected {pointer: tolerance}");
       for (const auto& [ptr, t] : per.items()) {
-        CheckGatedPointer(ptr, src, at + "/" + Tok(ptr));
-        ApplyTolerance({}, t, src, at + "/" + Tok(ptr));  // checks it
+        CheckGatedPointer(ptr, src, at + "/" + PointerToken(ptr));
+        ApplyTolerance({}, t, src, at + "/" + PointerToken(ptr));  // checks it
       }
       b.tolerances.run_overrides[run] = per;
     }
@@ -232,7 +207,7 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
 
   const json& runs = Object(doc, "runs", src, "");
   for (const auto& [name, rj] : runs.items()) {
-    const std::string at = "/runs/" + Tok(name);
+    const std::string at = "/runs/" + PointerToken(name);
     if (!rj.is_object()) throw InputErrorAt(src, at, "expected {outcome, metrics}");
     OnlyKeys(rj, {"outcome", "metrics"}, src, at);
     BaselineRun br;
@@ -244,7 +219,7 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
                          "expected completed, diverged or invalid_output, got " + br.outcome);
     const json& m = Object(rj, "metrics", src, at);
     for (const auto& [ptr, v] : m.items()) {
-      const std::string vat = at + "/metrics/" + Tok(ptr);
+      const std::string vat = at + "/metrics/" + PointerToken(ptr);
       CheckGatedPointer(ptr, src, vat);
       if (std::find(b.pointers.begin(), b.pointers.end(), ptr) == b.pointers.end())
         throw InputErrorAt(src, vat, "is not in the baseline's /metrics list");
@@ -256,7 +231,8 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   }
   for (const auto& [run, per] : b.tolerances.run_overrides)
     if (!b.runs.count(run))
-      throw InputErrorAt(src, "/tolerances/runs/" + Tok(run), "names a run the baseline lacks");
+      throw InputErrorAt(src, "/tolerances/runs/" + PointerToken(run),
+                         "names a run the baseline lacks");
   return b;
 }
 

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "gate/json_read.h"
 
 namespace fb::gate {
 namespace {
@@ -11,16 +12,6 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kClaimsKind = "forcebench-claims";
-
-void OnlyKeys(const json& j, const std::set<std::string>& allowed, const std::string& src,
-              const std::string& at) {
-  for (const auto& [k, v] : j.items())
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputErrorAt(src, at + "/" + k, "unknown key (allowed: " + list + ")");
-    }
-}
 
 std::string String(const json& j, const std::string& key, bool required, const std::string& src,
                    const std::string& at) {

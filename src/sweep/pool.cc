@@ -20,19 +20,13 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/file_text.h"
 #include "core/stop_signal.h"
 
 namespace fb {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string Duration(double s) {
   char buf[32];
@@ -215,12 +209,12 @@ std::string TaskOutcome(const SweepFolder& f, const SweepTask& t) {
   const std::string dir = f.TaskDir(t);
   try {
     if (std::filesystem::exists(dir + "/metrics.json"))
-      return nlohmann::json::parse(ReadText(dir + "/metrics.json"))
+      return nlohmann::json::parse(FileText(dir + "/metrics.json"))
           .at("outcome")
           .at("status")
           .get<std::string>();
     if (std::filesystem::exists(dir + "/failure.json"))
-      return nlohmann::json::parse(ReadText(dir + "/failure.json"))
+      return nlohmann::json::parse(FileText(dir + "/failure.json"))
           .at("outcome")
           .get<std::string>();
   } catch (const std::exception&) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_text.h"
 #include "record/result_folder.h"
 #include "sweep/pool.h"
 
@@ -13,13 +14,6 @@ namespace {
 
 using json = nlohmann::json;
 using ordered_json = nlohmann::ordered_json;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string Cell(const json& v) {
   if (v.is_null()) return "";
@@ -104,7 +98,7 @@ std::vector<SummaryRowData> CollectRows(const SweepFolder& f, const SweepSpec& s
     const bool ours = TaskComplete(f, t, "");
     if (ours) {
       try {
-        const json m = json::parse(ReadText(dir + "/metrics.json"));
+        const json m = json::parse(FileText(dir + "/metrics.json"));
         r.outcome = m.at("/outcome/status"_json_pointer).get<std::string>();
         r.reason = m.at("/outcome/reason"_json_pointer).get<std::string>();
         r.stable = IsStable(spec.stability, m);
@@ -116,7 +110,7 @@ std::vector<SummaryRowData> CollectRows(const SweepFolder& f, const SweepSpec& s
       }
     } else if (std::filesystem::exists(dir + "/failure.json")) {
       try {
-        const json j = json::parse(ReadText(dir + "/failure.json"));
+        const json j = json::parse(FileText(dir + "/failure.json"));
         if (j.at("id") == t.id) {
           r.outcome = j.at("outcome").get<std::string>();
           r.reason = j.at("reason").get<std::string>();

@@ -11,6 +11,7 @@
 
 #include "control/plugin_loader.h"
 #include "core/errors.h"
+#include "core/file_text.h"
 #include "record/result_folder.h"
 #include "runner/run.h"
 #include "runner/schema.h"
@@ -22,14 +23,6 @@ namespace {
 
 using json = nlohmann::json;
 using ordered_json = nlohmann::ordered_json;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 ordered_json TaskLine(const SweepTask& t) {
   ordered_json j;
@@ -87,7 +80,7 @@ void WriteTaskList(const SweepFolder& f, const SweepSpec& spec,
 }
 
 SweepSpec ReadSweepSpec(const SweepFolder& f) {
-  const std::string text = ReadText(f.Path("sweep.json"));
+  const std::string text = FileText(f.Path("sweep.json"));
   if (text.empty())
     throw InputError(f.root + ": not a sweep folder (no sweep.json); expand a sweep file first");
   const json j = ParseStrictJson(text, f.Path("sweep.json"));
@@ -120,8 +113,8 @@ const std::string& BinaryFingerprint() {
   // The binary and the plugins it has loaded (loaded before any command runs): a rebuilt
   // plugin makes the tasks run again, as a rebuilt binary does.
   static const std::string fp = [] {
-    std::string bytes = ReadText("/proc/self/exe");
-    for (const std::string& p : LoadedPlugins()) bytes += p + "\n" + ReadText(p);
+    std::string bytes = FileText("/proc/self/exe");
+    for (const std::string& p : LoadedPlugins()) bytes += p + "\n" + FileText(p);
     return HexId(Fnv1a64Words(bytes));
   }();
   return fp;
@@ -132,7 +125,7 @@ bool TaskComplete(const SweepFolder& f, const SweepTask& t, const std::string& b
   const std::string dir = f.TaskDir(t);
   if (!fs::exists(dir + "/metrics.json")) return false;
   try {
-    const json j = json::parse(ReadText(dir + "/task.json"));
+    const json j = json::parse(FileText(dir + "/task.json"));
     return j.at("id") == t.id && (binary.empty() || j.at("binary") == binary);
   } catch (const std::exception&) {
     return false;

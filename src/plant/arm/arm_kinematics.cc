@@ -22,8 +22,6 @@ double Wrap(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
-std::string Num(double v) { return NumberText(v, 4); }
-
 }  // namespace
 
 ArmKinematics::ArmKinematics(const ArmGeometry& g, const ArmLimits& limits) : g_(g), lim_(limits) {
@@ -87,26 +85,26 @@ IkSolution ArmKinematics::Solve(double x_m, double z_m) const {
 }
 
 std::string ArmKinematics::Explain(IkStatus s, double x_m, double z_m) const {
-  std::string where = "(x, z) = (" + Num(x_m) + ", " + Num(z_m) + ") m";
+  std::string where = "(x, z) = (" + ShortNumber(x_m) + ", " + ShortNumber(z_m) + ") m";
   const double d = std::hypot(x_m - g_.shoulder.x, z_m + g_.roller_radius_m - g_.shoulder.z);
-  const std::string from = " from the shoulder at (" + Num(g_.shoulder.x) + ", " +
-                           Num(g_.shoulder.z) + ") m; with the elbow at least " +
-                           Num(lim_.elbow_margin_rad) + " rad (elbow_margin_rad) from ";
+  const std::string from = " from the shoulder at (" + ShortNumber(g_.shoulder.x) + ", " +
+                           ShortNumber(g_.shoulder.z) + ") m; with the elbow at least " +
+                           ShortNumber(lim_.elbow_margin_rad) + " rad (elbow_margin_rad) from ";
   switch (s) {
     case IkStatus::kOk:
       return where + " is reachable";
     case IkStatus::kNotFinite:
       return where + " is not a finite point";
     case IkStatus::kTooFar:
-      return where + " puts the roller axis " + Num(d) + " m" + from +
-             "straight the arm reaches at most " + Num(reach_max_) + " m";
+      return where + " puts the roller axis " + ShortNumber(d) + " m" + from +
+             "straight the arm reaches at most " + ShortNumber(reach_max_) + " m";
     case IkStatus::kTooClose:
-      return where + " puts the roller axis " + Num(d) + " m" + from +
-             "folded the arm reaches no closer than " + Num(reach_min_) + " m";
+      return where + " puts the roller axis " + ShortNumber(d) + " m" + from +
+             "folded the arm reaches no closer than " + ShortNumber(reach_min_) + " m";
     case IkStatus::kTooTilted: {
       IkSolution sol = Solve(x_m, z_m);
-      return where + " needs the tool tilted " + Num(Tilt(sol.q)) +
-             " rad from the vertical; at most ±" + Num(lim_.max_tilt_rad) +
+      return where + " needs the tool tilted " + ShortNumber(Tilt(sol.q)) +
+             " rad from the vertical; at most ±" + ShortNumber(lim_.max_tilt_rad) +
              " rad (max_tool_tilt_rad) is allowed";
     }
   }

@@ -104,8 +104,6 @@ double Unwrap(double a, double ref) {
   return a + 2.0 * M_PI * std::round((ref - a) / (2.0 * M_PI));
 }
 
-std::string Num(double v) { return NumberText(v, 4); }
-
 }  // namespace
 
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
@@ -201,16 +199,16 @@ void ArmPlant::CheckReach(const Scenario& s) const {
     return CheckColumn(kin_, x, *lo, *hi, kReachStep_m);
   };
   auto why = [&](const ReachViolation& v, double lo, double hi) {
-    return kin_.Explain(v.status, v.x_m, v.z_m) + " (the roller must reach z in [" + Num(lo) +
-           ", " + Num(hi) +
+    return kin_.Explain(v.status, v.x_m, v.z_m) + " (the roller must reach z in [" +
+           ShortNumber(lo) + ", " + ShortNumber(hi) +
            "] m there: the surface, its deflection under force_N, initial_gap_m and "
            "reach_margin_m)";
   };
   double lo = 0.0, hi = 0.0;
   if (auto v = violation(x0, true, &lo, &hi))
-    throw InputErrorAt(
-        s.source, "/task/path_start_x_m",
-        "the arm cannot press at the start of the path, x = " + Num(x0) + " m: " + why(*v, lo, hi));
+    throw InputErrorAt(s.source, "/task/path_start_x_m",
+                       "the arm cannot press at the start of the path, x = " + ShortNumber(x0) +
+                           " m: " + why(*v, lo, hi));
   const int n = std::clamp(static_cast<int>(std::ceil(std::fabs(travel) / kReachStep_m)), 1,
                            kMaxReachSamples);
   for (bool flat : {true, false})
@@ -219,14 +217,15 @@ void ArmPlant::CheckReach(const Scenario& s) const {
       if (auto v = violation(x, flat, &lo, &hi)) {
         if (flat)
           throw InputErrorAt(s.source, "/task/path_speed_m_per_s",
-                             "the path from x = " + Num(x0) + " to " + Num(x0 + travel) +
+                             "the path from x = " + ShortNumber(x0) + " to " +
+                                 ShortNumber(x0 + travel) +
                                  " m (path_speed_m_per_s × (duration_s − tracking_start_s)) "
                                  "leaves the arm's workspace at x = " +
-                                 Num(x) + " m: " + why(*v, lo, hi));
+                                 ShortNumber(x) + " m: " + why(*v, lo, hi));
         throw InputErrorAt(s.source, workpiece_->ShapePointer(),
                            "the surface under the path takes the roller out of the arm's "
                            "workspace at x = " +
-                               Num(x) + " m: " + why(*v, lo, hi));
+                               ShortNumber(x) + " m: " + why(*v, lo, hi));
       }
     }
 }

@@ -14,11 +14,9 @@
 namespace fb {
 namespace {
 
-std::string F(double v) { return MjcfNumber(v); }
-
 std::string Fs(const mjtNum* v, int n) {
   std::string s;
-  for (int i = 0; i < n; ++i) s += (i ? " " : "") + F(v[i]);
+  for (int i = 0; i < n; ++i) s += (i ? " " : "") + MjcfNumber(v[i]);
   return s;
 }
 
@@ -213,7 +211,7 @@ std::string WriteBackMjcf(const std::string& base_xml, const mjModel* b, const m
   MjcfText x(base_xml);
 
   if (m->opt.timestep != b->opt.timestep)
-    x.SetAttribute("option", "", "timestep", F(m->opt.timestep));
+    x.SetAttribute("option", "", "timestep", MjcfNumber(m->opt.timestep));
   if (m->opt.integrator != b->opt.integrator)
     x.SetAttribute("option", "", "integrator", IntegratorName(m->opt.integrator));
 
@@ -228,8 +226,8 @@ std::string WriteBackMjcf(const std::string& base_xml, const mjModel* b, const m
     x.InsertChild("body", name,
                   "<inertial pos=\"" + Fs(m->body_ipos + 3 * i, 3) + "\" quat=\"" +
                       PreimageOfNormalize(m->body_iquat + 4 * i) + "\" mass=\"" +
-                      F(m->body_mass[i]) + "\" diaginertia=\"" + Fs(m->body_inertia + 3 * i, 3) +
-                      "\"/>");
+                      MjcfNumber(m->body_mass[i]) + "\" diaginertia=\"" +
+                      Fs(m->body_inertia + 3 * i, 3) + "\"/>");
     inertial = true;
     // The geoms' own masses, scaled as the body's: for the reader only.
     if (b->body_mass[i] > 0.0) {
@@ -238,7 +236,8 @@ std::string WriteBackMjcf(const std::string& base_xml, const mjModel* b, const m
         const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
         if (!gname || !*gname) continue;
         const std::string mass = x.Attribute("geom", gname, "mass");
-        if (!mass.empty()) x.SetAttribute("geom", gname, "mass", F(std::stod(mass) * scale));
+        if (!mass.empty())
+          x.SetAttribute("geom", gname, "mass", MjcfNumber(std::stod(mass) * scale));
       }
     }
   }
@@ -263,7 +262,7 @@ std::string WriteBackMjcf(const std::string& base_xml, const mjModel* b, const m
         if (f.now[k] != f.now[0])
           throw std::logic_error(std::string("cannot write the model back: joint ") +
                                  std::to_string(j) + " has different " + f.attr + " per dof");
-      x.SetAttribute("joint", NameOf(m, mjOBJ_JOINT, j, "joint"), f.attr, F(f.now[0]));
+      x.SetAttribute("joint", NameOf(m, mjOBJ_JOINT, j, "joint"), f.attr, MjcfNumber(f.now[0]));
     }
   }
 

@@ -67,8 +67,6 @@ std::string CheckSpringPlate(const SpringPlateParams& p, const SectionContext& c
 
 namespace {
 
-std::string F(double v) { return MjcfNumber(v); }
-
 // Half thickness and half width of the plate [m]; the roller is 0.07 m long with its caps.
 constexpr double kPlateHalfThickness_m = 0.01;
 constexpr double kPlateHalfWidth_m = 0.04;
@@ -102,16 +100,17 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
   double z_min = 0.0;
   wb << "    <!-- spring-mounted plate (paper §IV): profile " << w_.ProfileName()
      << (shaped ? " as its shape, " : " as its rest height, ") << n
-     << " segment(s) from x = " << F(x_lo) << " to " << F(x_hi) << " m -->\n"
+     << " segment(s) from x = " << MjcfNumber(x_lo) << " to " << MjcfNumber(x_hi) << " m -->\n"
      << "    <body name=\"plate\" pos=\"0 0 0\">\n"
      << "      <joint name=\"plate_z\" type=\"slide\" axis=\"0 0 1\" stiffness=\""
-     << F(stiffness_.At(0.0)) << "\" damping=\"" << F(w_.plate_damping_N_s_per_m) << "\"/>\n";
+     << MjcfNumber(stiffness_.At(0.0)) << "\" damping=\"" << MjcfNumber(w_.plate_damping_N_s_per_m)
+     << "\"/>\n";
   const bool chords = n > 1;
   const std::string pair_end =
       std::string(shaped ? "condim=\"1\""
                          : "condim=\"3\" friction=\"0.3 0.3 0.005 0.0001 0.0001\"") +
-      " solref=\"" + F(w_.contact_timeconst_s) + " 1\" solimp=\"" + F(w_.contact_impedance) + " " +
-      F(w_.contact_impedance) + " 0.001\"/>\n";
+      " solref=\"" + MjcfNumber(w_.contact_timeconst_s) + " 1\" solimp=\"" +
+      MjcfNumber(w_.contact_impedance) + " " + MjcfNumber(w_.contact_impedance) + " 0.001\"/>\n";
   for (int i = 0; i < n; ++i) {
     const double xa = x_lo + (x_hi - x_lo) * i / n, xb = x_lo + (x_hi - x_lo) * (i + 1) / n;
     const std::string name = "plate_seg" + std::to_string(i);
@@ -125,9 +124,10 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
       const double qb[2] = {xb - kPlateHalfThickness_m * normal_x(xb),
                             top(xb) - kPlateHalfThickness_m * normal_z(xb)};
       z_min = std::min(z_min, std::min(top(xa), top(xb)));
-      wb << "      <geom name=\"" << name << "\" type=\"capsule\" fromto=\"" << F(qa[0]) << " 0 "
-         << F(qa[1]) << " " << F(qb[0]) << " 0 " << F(qb[1]) << "\" size=\""
-         << F(kPlateHalfThickness_m) << "\" mass=\"0\" material=\"plate\"/>\n";
+      wb << "      <geom name=\"" << name << "\" type=\"capsule\" fromto=\"" << MjcfNumber(qa[0])
+         << " 0 " << MjcfNumber(qa[1]) << " " << MjcfNumber(qb[0]) << " 0 " << MjcfNumber(qb[1])
+         << "\" size=\"" << MjcfNumber(kPlateHalfThickness_m)
+         << "\" mass=\"0\" material=\"plate\"/>\n";
     } else {
       // One box whose top face is the chord from (xa, ha) to (xb, hb): plane and slope, exact.
       const double ha = top(xa), hb = top(xb);
@@ -136,9 +136,10 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
       const double cx = 0.5 * (xa + xb) + kPlateHalfThickness_m * uz;
       const double cz = 0.5 * (ha + hb) - kPlateHalfThickness_m * ux;
       z_min = std::min(z_min, std::min(ha, hb));
-      wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << F(cx) << " 0 " << F(cz)
-         << "\" xyaxes=\"" << F(ux) << " 0 " << F(uz) << " 0 1 0\" size=\"" << F(0.5 * len) << " "
-         << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+      wb << "      <geom name=\"" << name << "\" type=\"box\" pos=\"" << MjcfNumber(cx) << " 0 "
+         << MjcfNumber(cz) << "\" xyaxes=\"" << MjcfNumber(ux) << " 0 " << MjcfNumber(uz)
+         << " 0 1 0\" size=\"" << MjcfNumber(0.5 * len) << " " << MjcfNumber(kPlateHalfWidth_m)
+         << " " << MjcfNumber(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
     }
     c << "    <pair name=\"roller_" << name << "\" geom1=\"roller\" geom2=\"" << name << "\" "
       << pair_end;
@@ -149,15 +150,17 @@ SpringPlate::SpringPlate(const Scenario& s, PlateProfile how, double floor_z_m)
     // principal axes along the world's, which the MJCF written back reproduces bit for bit;
     // the plate only slides along z, so its inertia does not matter).
     const double z_top = z_min - 2.0 * kPlateHalfThickness_m;
-    wb << "      <geom name=\"plate_base\" type=\"box\" pos=\"" << F(0.5 * (x_lo + x_hi)) << " 0 "
-       << F(z_top - kPlateHalfThickness_m) << "\" size=\"" << F(0.5 * (x_hi - x_lo)) << " "
-       << F(kPlateHalfWidth_m) << " " << F(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
+    wb << "      <geom name=\"plate_base\" type=\"box\" pos=\"" << MjcfNumber(0.5 * (x_lo + x_hi))
+       << " 0 " << MjcfNumber(z_top - kPlateHalfThickness_m) << "\" size=\""
+       << MjcfNumber(0.5 * (x_hi - x_lo)) << " " << MjcfNumber(kPlateHalfWidth_m) << " "
+       << MjcfNumber(kPlateHalfThickness_m) << "\" material=\"plate\"/>\n";
     z_min = z_top;
   }
   wb << "    </body>\n";
   const double x_mid = 0.5 * (x_lo + x_hi);
-  wb << "    <geom name=\"plate_mount\" type=\"cylinder\" fromto=\"" << F(x_mid) << " 0 "
-     << F(floor_z_m) << " " << F(x_mid) << " 0 " << F(z_min - 2.5 * kPlateHalfThickness_m)
+  wb << "    <geom name=\"plate_mount\" type=\"cylinder\" fromto=\"" << MjcfNumber(x_mid) << " 0 "
+     << MjcfNumber(floor_z_m) << " " << MjcfNumber(x_mid) << " 0 "
+     << MjcfNumber(z_min - 2.5 * kPlateHalfThickness_m)
      << "\" size=\"0.008\" material=\"steel\"/>\n";
   fragment_.worldbody = wb.str();
   fragment_.contact = c.str();

@@ -12,9 +12,9 @@
 namespace fb {
 namespace {
 
-std::string F(double v) { return MjcfNumber(v); }
-
-std::string V3(double a, double b, double c) { return F(a) + " " + F(b) + " " + F(c); }
+std::string V3(double a, double b, double c) {
+  return MjcfNumber(a) + " " + MjcfNumber(b) + " " + MjcfNumber(c);
+}
 
 std::string Indent(int depth) { return std::string(2 * depth + 4, ' '); }
 
@@ -50,15 +50,15 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
       "    <default class=\"tape\">\n"
       "      <joint type=\"hinge\" axis=\"0 1 0\" limited=\"false\" springref=\"0\" "
       "frictionloss=\"0\" armature=\"" +
-      F(p.hinge_armature_kg_m2) +
+      MjcfNumber(p.hinge_armature_kg_m2) +
       "\"/>\n"
       "      <geom contype=\"0\" conaffinity=\"0\" group=\"1\" material=\"tape_steel\"/>\n"
       "      <site group=\"3\" size=\"0.002\"/>\n"
       "    </default>\n";
 
   std::ostringstream w;
-  w << "    <!-- steel tape: " << n << " segments of " << F(len)
-    << " m, EI = " << F(p.BendingStiffness_N_m2()) << " N*m^2 -->\n";
+  w << "    <!-- steel tape: " << n << " segments of " << MjcfNumber(len)
+    << " m, EI = " << MjcfNumber(p.BendingStiffness_N_m2()) << " N*m^2 -->\n";
   w << "    <geom name=\"tape_clamp_near\" class=\"tape\" type=\"box\" material=\"tape_clamp\" "
        "pos=\""
     << V3(p.clamp_x_m - 0.015, 0.0, z_axis) << "\" size=\""
@@ -70,11 +70,11 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
     w << Indent(depth) << "<body name=\"tape_seg" << id << "\" pos=\""
       << (i == 0 ? V3(p.clamp_x_m, 0.0, z_axis) : V3(len, 0.0, 0.0)) << "\""
       << (i == 0 ? " childclass=\"tape\"" : "") << ">\n";
-    w << Indent(depth + 1) << "<joint name=\"tape_hinge" << id << "\" stiffness=\"" << F(k)
-      << "\" damping=\"" << F(beta * k) << "\"/>\n";
+    w << Indent(depth + 1) << "<joint name=\"tape_hinge" << id << "\" stiffness=\"" << MjcfNumber(k)
+      << "\" damping=\"" << MjcfNumber(beta * k) << "\"/>\n";
     w << Indent(depth + 1) << "<geom name=\"tape_seg" << id << "\" type=\"box\" pos=\""
       << V3(0.5 * len, 0.0, 0.0) << "\" size=\""
-      << V3(0.5 * len, 0.5 * p.width_m, 0.5 * p.thickness_m) << "\" mass=\"" << F(seg_mass)
+      << V3(0.5 * len, 0.5 * p.width_m, 0.5 * p.thickness_m) << "\" mass=\"" << MjcfNumber(seg_mass)
       << "\"/>\n";
     f.surface_geoms.push_back("tape_seg" + id);
     f.hinge_joints.push_back("tape_hinge" + id);
@@ -84,13 +84,14 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   w << Indent(depth) << "<site name=\"tape_tip\" pos=\"" << V3(len, 0.0, 0.0) << "\"/>\n";
   if (clamped) {
     w << Indent(depth) << "<body name=\"tape_endcap\" pos=\"" << V3(len, 0.0, 0.0) << "\">\n";
-    w << Indent(depth + 1) << "<joint name=\"tape_endcap_hinge\" stiffness=\"" << F(k_clamp)
-      << "\" damping=\"" << F(beta * k_clamp) << "\"/>\n";
+    w << Indent(depth + 1) << "<joint name=\"tape_endcap_hinge\" stiffness=\""
+      << MjcfNumber(k_clamp) << "\" damping=\"" << MjcfNumber(beta * k_clamp) << "\"/>\n";
     w << Indent(depth + 1)
       << "<joint name=\"tape_endcap_slide\" type=\"slide\" axis=\"1 0 0\" armature=\"0\"/>\n";
     w << Indent(depth + 1) << "<geom name=\"tape_clamp_far\" type=\"box\" material=\"tape_clamp\" "
-      << "mass=\"" << F(kEndCapMass_kg) << "\" pos=\"" << V3(0.015, 0.0, 0.0) << "\" size=\""
-      << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
+      << "mass=\"" << MjcfNumber(kEndCapMass_kg) << "\" pos=\"" << V3(0.015, 0.0, 0.0)
+      << "\" size=\"" << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006)
+      << "\"/>\n";
     w << Indent(depth) << "</body>\n";
   }
   for (int i = n - 1; i >= 0; --i) w << Indent(i) << "</body>\n";
@@ -104,8 +105,9 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
     w << "    </body>\n";
     f.stage_mocap_body = "tape_stage";
     f.tendon = "    <spatial name=\"tape_support_spring\" stiffness=\"" +
-               F(p.support_stiffness_N_per_m) + "\" damping=\"" + F(p.support_damping_N_s_per_m) +
-               "\" springlength=\"" + F(p.support_spring_length_m) +
+               MjcfNumber(p.support_stiffness_N_per_m) + "\" damping=\"" +
+               MjcfNumber(p.support_damping_N_s_per_m) + "\" springlength=\"" +
+               MjcfNumber(p.support_spring_length_m) +
                "\" width=\"0.002\" material=\"tape_spring\">\n"
                "      <site site=\"tape_tip\"/>\n"
                "      <site site=\"tape_spring_base\"/>\n"
@@ -113,8 +115,8 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
     f.sensor = "    <tendonpos name=\"tape_spring_length\" tendon=\"tape_support_spring\"/>\n";
   } else {
     f.equality = "    <weld name=\"tape_far_clamp\" body1=\"tape_endcap\" solref=\"" +
-                 F(p.clamp_timeconst_s) + " 1\" solimp=\"" + F(kClampImpedance) + " " +
-                 F(kClampImpedance) + " 0.001\"/>\n";
+                 MjcfNumber(p.clamp_timeconst_s) + " 1\" solimp=\"" + MjcfNumber(kClampImpedance) +
+                 " " + MjcfNumber(kClampImpedance) + " 0.001\"/>\n";
   }
   f.sensor += "    <framepos name=\"tape_tip_pos\" objtype=\"site\" objname=\"tape_tip\"/>\n";
   w.flush();
@@ -124,10 +126,11 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   for (const std::string& tool : tool_geoms)
     for (int i = 0; i < n; ++i)
       c << "    <pair name=\"tape_" << tool << "_" << i << "\" geom1=\"" << tool
-        << "\" geom2=\"tape_seg" << i << "\" condim=\"3\" friction=\"" << F(p.contact_friction)
-        << " " << F(p.contact_friction) << " 0.005 0.0001 0.0001\" solref=\""
-        << F(p.contact_timeconst_s) << " 1\" solimp=\"" << F(p.contact_impedance) << " "
-        << F(p.contact_impedance) << " 0.001\"/>\n";
+        << "\" geom2=\"tape_seg" << i << "\" condim=\"3\" friction=\""
+        << MjcfNumber(p.contact_friction) << " " << MjcfNumber(p.contact_friction)
+        << " 0.005 0.0001 0.0001\" solref=\"" << MjcfNumber(p.contact_timeconst_s)
+        << " 1\" solimp=\"" << MjcfNumber(p.contact_impedance) << " "
+        << MjcfNumber(p.contact_impedance) << " 0.001\"/>\n";
   f.contact = c.str();
   return f;
 }
@@ -139,7 +142,7 @@ std::string StandaloneTapeMjcf(const MjcfFragment& f, const StandaloneOptions& o
   };
   std::string xml = "<mujoco model=\"forcebench-tape\">\n";
   xml += "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
-  xml += "  <option timestep=\"" + F(o.timestep_s) + "\" integrator=\"" + o.integrator +
+  xml += "  <option timestep=\"" + MjcfNumber(o.timestep_s) + "\" integrator=\"" + o.integrator +
          "\" gravity=\"" + (o.gravity ? "0 0 -9.81" : "0 0 0") + "\"/>\n";
   xml += "  <size nconmax=\"100\" njmax=\"400\"/>\n";
   xml += section("asset", f.asset, "");

@@ -16,8 +16,6 @@ namespace {
 // interpolation between samples errs by ~(Δx)² w''/8, below a nanometre.
 constexpr double kRestSample_m = 1e-3;
 
-std::string Num(double v) { return NumberText(v, 4); }
-
 }  // namespace
 
 TapeWorkpiece::TapeWorkpiece(const Scenario& s)
@@ -52,19 +50,19 @@ void TapeWorkpiece::Bind(mjModel* m, const std::string& model_name) {
   const int roller = RequireId(m, mjOBJ_GEOM, "roller", model_name);
   const double keep = m->geom_size[3 * roller] + kJawClearance_m;
   const double lo = params_.clamp_x_m + keep, hi = params_.clamp_x_m + params_.length_m - keep;
-  const std::string why = " m: the roller must stay on the tape, within [" + Num(lo) + ", " +
-                          Num(hi) + "] m (the tape from clamp_x_m = " + Num(params_.clamp_x_m) +
-                          " m over length_m = " + Num(params_.length_m) +
-                          " m, less the roller radius and " + Num(kJawClearance_m) +
-                          " m clear of the clamps at both ends)";
+  const std::string why =
+      " m: the roller must stay on the tape, within [" + ShortNumber(lo) + ", " + ShortNumber(hi) +
+      "] m (the tape from clamp_x_m = " + ShortNumber(params_.clamp_x_m) +
+      " m over length_m = " + ShortNumber(params_.length_m) + " m, less the roller radius and " +
+      ShortNumber(kJawClearance_m) + " m clear of the clamps at both ends)";
   if (path_lo_m_ < lo || path_lo_m_ > hi)
     throw InputErrorAt(source_, "/task/path_start_x_m",
-                       "the path starts off the tape at x = " + Num(path_lo_m_) + why);
+                       "the path starts off the tape at x = " + ShortNumber(path_lo_m_) + why);
   if (path_hi_m_ > hi)
     throw InputErrorAt(source_, "/task/path_speed_m_per_s",
                        "the path (path_speed_m_per_s × (duration_s − tracking_start_s)) runs off "
                        "the tape at x = " +
-                           Num(path_hi_m_) + why);
+                           ShortNumber(path_hi_m_) + why);
 
   // The rest surface, from the rest pose in a scratch mjData of this model.
   mjData* d = MakeData(m, model_name);
