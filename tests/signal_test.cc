@@ -16,7 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// A 50 s run on the tape takes seconds of wall time; the signal comes after one.
+// A 50 s run on the tape takes seconds of wall time; the signal comes after 1.5 s. timeout
+// sends it to forcebench and then to its process group, which holds forcebench: one request
+// delivered twice, which must still stop the run with its one line.
 test::CliResult RunAndSignal(const std::string& signal, const std::string& out) {
   return test::RunCli("run scenarios/paper-exp/clamped.json --only '*-hi' -q --out '" + out + "'",
                       "timeout --preserve-status -s " + signal + " 1.5");
@@ -158,14 +160,14 @@ TEST(Signals, SweepStopsOnIntWithExit130AndNoWorkerGoesOn) {
   const std::string sweep = WriteTapeSweep(dir);
   Background b = StartSweep(sweep, dir + "/out", "sweep-int-bg");
   const std::string runs = dir + "/out/tape/runs";
-  // Both workers running (their task folders exist), then SIGINT twice: whichever ends the
-  // sweep (the first at the workers' tick boundary, the second at once, killing them), no
-  // worker goes on.
+  // Both workers running (their task folders exist), then SIGINT twice, 0.4 s apart (a repeat
+  // within 0.25 s is the same request): whichever ends the sweep (the first at the workers'
+  // tick boundary, the second at once, killing them), no worker goes on.
   for (int i = 0; i < 30000 && Entries(runs) < 2 && !fs::exists(b.dir + "/rc"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ASSERT_EQ(kill(b.pid, SIGINT), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
   kill(b.pid, SIGINT);  // the sweep may have ended already
   Wait(&b);
   EXPECT_EQ(b.exit_code, 130) << b.err;

@@ -1,7 +1,9 @@
 // SIGINT / SIGTERM as a request to stop (SPEC §9): the first one sets a flag that the
 // simulation loop reads at each tick boundary; a second ends the process at once with
 // 128 + signal, after an optional async-signal-safe hook (a sweep's pool kills its workers
-// there). SIGUSR1 is a sweep pool asking its worker to stop: it only sets the flag.
+// there). A second one within 0.25 s of the first counts as the same request: `timeout` and a
+// signal to the process group deliver one request twice. SIGUSR1 is a sweep pool asking its worker
+// to stop: it only sets the flag.
 #pragma once
 
 #include <atomic>
