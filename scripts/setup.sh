@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake git pkg-config
+  build-essential cmake ninja-build git pkg-config
   libmujoco-dev libqhull-dev       # MuJoCo 2.2.2 (its CMake target names qhull's include dir)
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libnlopt-cxx-dev                 # forcebench tune (NLopt)

@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+source scripts/cmake_env.sh
 bash scripts/build.sh
 
 SANITIZED_TESTS=(control_law_test controller_contract_test sensor_model_test metrics_test

@@ -76,6 +76,9 @@ set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>
                            ${CMAKE_BINARY_DIR}/gate)
-set_tests_properties(gate PROPERTIES TIMEOUT 900)
+set_tests_properties(gate PROPERTIES TIMEOUT 900 FIXTURES_SETUP suite_results)
+# The experiment claims test reads the gate's 18 tape runs instead of simulating them again.
+set_tests_properties(paper_exp_claims_test PROPERTIES FIXTURES_REQUIRED suite_results
+                     ENVIRONMENT FORCEBENCH_SUITE_RESULTS=${CMAKE_BINARY_DIR}/gate/results)
 # The longest tests start first under ctest -j, beside the short ones, instead of last.
-set_tests_properties(gate paper_exp_claims_test plugin_example PROPERTIES COST 1000)
+set_tests_properties(gate plugin_example PROPERTIES COST 1000)

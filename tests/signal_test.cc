@@ -45,7 +45,7 @@ TEST(Signals, IntStopsTheRunWithExit130) {
   fs::remove_all(out);
 }
 
-// A sweep of 6 tape runs of 22 s (each a second or more of wall time) at -j 2, as a background
+// A sweep of 6 tape runs of 10 s (each a second or more of wall time) at -j 2, as a background
 // process: its pid, and its exit code and streams once it ends.
 struct Background {
   std::string dir;
@@ -60,7 +60,7 @@ std::string WriteTapeSweep(const std::string& dir) {
       {"name", "tape"},
       {"base",
        {{{"file", test::SourceDir() + "/scenarios/paper-exp/clamped.json"}, {"only", {"*-hi"}}}}},
-      {"set", {{"/task/duration_s", 22}}},
+      {"set", {{"/task/duration_s", 10}, {"/task/tracking_start_s", 8}}},
       {"axes", json::array({{{"pointer", "/seed"}, {"values", {1, 2, 3, 4, 5, 6}}}})},
       {"metrics", {{{"name", "rmse_N"}, {"pointer", "/force_true/tracking/rmse_N"}}}},
       {"objectives", {{{"metric", "rmse_N"}}}}};
