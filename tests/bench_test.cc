@@ -22,8 +22,9 @@ namespace {
 using nlohmann::json;
 
 // One run of each kind of first step: the spring plate changes passive-force inputs
-// (mjSTAGE_VEL), the clamped tape only ctrl (mjSTAGE_ACC), the moving stage a mocap body
-// (mjSTAGE_POS); the arm on the sine plate has the most contacts.
+// (mjSTAGE_VEL), the clamped tape only ctrl (mjSTAGE_ACC), the moving stage a mocap body, which
+// Workpiece::BeforeRead has already put at t_k (so mjSTAGE_ACC too); the arm on the sine plate
+// has the most contacts.
 std::vector<Scenario> Cases() {
   std::vector<Scenario> s;
   s.push_back(test::Load("scenarios/paper-sim/sine.json",
@@ -34,7 +35,10 @@ std::vector<Scenario> Cases() {
   const std::vector<std::string> tape = {"/task/duration_s=0.6", "/task/tracking_start_s=0.3",
                                          "/metrics/settling_allowance_s=0.1"};
   s.push_back(test::Load("scenarios/paper-exp/clamped.json", tape, {"*-ahi-0.03"})[0]);
-  s.push_back(test::Load("scenarios/paper-exp/moving_elastic.json", tape, {"*-dahi-exp"})[0]);
+  // The stage moves from 0.1 s on (the suite's starts at 20 s).
+  std::vector<std::string> moving = tape;
+  moving.push_back("/workpiece/stage_start_s=0.1");
+  s.push_back(test::Load("scenarios/paper-exp/moving_elastic.json", moving, {"*-dahi-exp"})[0]);
   return s;
 }
 

@@ -238,6 +238,7 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
   // Invariant: n_sub steps advance the physics by exactly one control period.
   if (std::fabs(d_->time - TickTime(k + 1, period_s_)) > 1e-9 * (1.0 + d_->time))
     throw std::logic_error("physics time " + std::to_string(d_->time) + " != t_{k+1}");
+  BeforeRead(TickTime(k + 1, period_s_));
   if (!ForwardAndRead(path.x_m + path.speed_m_per_s * period_s_, &r.reason)) {
     r.ok = false;
     r.reason = "MuJoCo error: " + r.reason;

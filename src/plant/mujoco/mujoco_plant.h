@@ -87,6 +87,8 @@ class MujocoPlant : public Plant {
   // from the forward pass that read t_k, so reading the state costs no second position and
   // velocity pass, and the result is the same bit for bit.
   virtual mjtStage BeforeStepChanges() const = 0;
+  // Before the forward pass that reads the state at t_k (the workpiece's Workpiece::BeforeRead).
+  virtual void BeforeRead(double /*t_s*/) {}
   // Fills reading_.x_m/z_m and the extras after a forward pass.
   virtual void AfterForward(double x_path_m) = 0;
 

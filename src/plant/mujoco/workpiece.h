@@ -44,11 +44,17 @@ class Workpiece {
   // Before every physics step, at time t [s], with the path coordinate x_path the reference has
   // reached [m].
   virtual void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const = 0;
-  // The earliest MuJoCo stage whose inputs BeforeStep changes: mjSTAGE_POS when it moves
-  // anything (a mocap body), mjSTAGE_VEL when it changes what the velocity stage reads (the
-  // passive forces' joint stiffness or spring rest position), mjSTAGE_ACC when it changes only
-  // what the acceleration stage reads (qfrc_applied). A tick's first physics step recomputes
-  // from there on, reusing the forward pass that read the state at t_k.
+  // Before the forward pass that reads the state at a tick's time t_k [s]: the inputs that are
+  // a function of time alone (a stage's prescribed motion), set as BeforeStep(t_k) sets them, so
+  // that the reading sees the workpiece at t_k and the tick's first BeforeStep(t_k) changes none
+  // of them (bit for bit). Default: nothing.
+  virtual void BeforeRead(mjModel* /*m*/, mjData* /*d*/, double /*t_s*/) const {}
+  // The earliest MuJoCo stage whose inputs BeforeStep changes beyond what BeforeRead set:
+  // mjSTAGE_POS when it moves anything (a mocap body), mjSTAGE_VEL when it changes what the
+  // velocity stage reads (the passive forces' joint stiffness or spring rest position),
+  // mjSTAGE_ACC when it changes only what the acceleration stage reads (qfrc_applied). A tick's
+  // first physics step recomputes from there on, reusing the forward pass that read the state
+  // at t_k.
   virtual mjtStage ChangedStage() const = 0;
   // The workpiece's initial state, written into d after mj_resetData (default: the model's
   // qpos0, which is what mj_resetData leaves).

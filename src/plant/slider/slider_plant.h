@@ -79,6 +79,7 @@ class SliderPlant final : public MujocoPlant {
   void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) override;
   // The servo sets ctrl only; the workpiece says what it changes.
   mjtStage BeforeStepChanges() const override { return workpiece_->ChangedStage(); }
+  void BeforeRead(double t_s) override { workpiece_->BeforeRead(m(), d(), t_s); }
   void AfterForward(double x_path_m) override;
 
  private:

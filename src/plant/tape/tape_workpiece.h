@@ -47,9 +47,10 @@ class TapeWorkpiece final : public Workpiece {
   void Bind(mjModel* m, const std::string& model_name) override;
   void BeforeStep(mjModel* m, mjData* d, double t_s, double x_path_m) const override;
   // The moving stage is a mocap body; the other supports do not change.
-  mjtStage ChangedStage() const override {
-    return params_.support == TapeSupport::kMovingElastic ? mjSTAGE_POS : mjSTAGE_ACC;
-  }
+  // The moving stage's height is a function of time: BeforeRead puts it at t_k, so BeforeStep
+  // changes nothing a tick's first step has not seen (the acceleration stage for every support).
+  void BeforeRead(mjModel* m, mjData* d, double t_s) const override { BeforeStep(m, d, t_s, 0.0); }
+  mjtStage ChangedStage() const override { return mjSTAGE_ACC; }
   void ResetState(const mjModel* m, mjData* d) const override;
   void SurfaceBand(double x_m, double force_N, double* lo_m, double* hi_m) const override;
   std::string ShapePointer() const override { return "/workpiece/top_z_m"; }
