@@ -126,7 +126,8 @@ if(FB_HAVE_RENDER)
   add_library(fb_render MODULE ${render_srcs}
               ${CMAKE_SOURCE_DIR}/src/record/frame_settings.cc
               ${CMAKE_SOURCE_DIR}/src/record/state_snapshot.cc
-              ${CMAKE_SOURCE_DIR}/src/metrics/key_moments.cc ${CMAKE_SOURCE_DIR}/src/core/text.cc)
+              ${CMAKE_SOURCE_DIR}/src/metrics/key_moments.cc ${CMAKE_SOURCE_DIR}/src/core/text.cc
+              ${CMAKE_SOURCE_DIR}/src/core/spawn.cc ${CMAKE_SOURCE_DIR}/src/core/file_text.cc)
   set_target_properties(fb_render PROPERTIES OUTPUT_NAME forcebench_render
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -126,10 +126,20 @@ TEST(Bench, CliPrintsTheTableAndWritesGoogleBenchmarkJson) {
   EXPECT_LT(ratio["peak_rss_mb"].get<double>(), 500.0);
 }
 
+// Without scenarios, --only selects among the three default runs.
+TEST(Bench, OnlyPicksAmongTheDefaultRuns) {
+  const auto r = test::RunCli("bench --only 'sim-slider-*' --rounds 1 --duration 1.5 --no-rss");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("sim-slider-plane-dahi-exp"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("sim-arm-sine-dahi-exp"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("exp-clamped-dahi-exp"), std::string::npos) << r.out;
+}
+
 TEST(Bench, BadOptionsAreOneLineAndExitTwo) {
   for (const char* args :
        {"bench --rounds 0", "bench --duration -1",
         "bench scenarios/paper-sim/plane.json --only 'nothing-*'",
+        "bench --only '*-hi'",  // without scenarios, --only picks among the default runs
         "bench scenarios/paper-sim/plane.json --only '*-hi' --json /nonexistent-folder/b.json",
         "bench scenarios/paper-sim/plane.json --only '*-hi' --json scenarios"}) {
     SCOPED_TRACE(args);

@@ -1,8 +1,5 @@
 // forcebench bench [SCENARIO...] : the harness against MuJoCo alone (runner/bench.h).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
+#include <fnmatch.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,11 +8,10 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "core/spawn.h"
 #include "core/text.h"
 #include "record/result_folder.h"
 #include "runner/bench.h"
-
-extern char** environ;
 
 namespace fb {
 namespace {
@@ -44,6 +40,12 @@ struct Job {
   std::vector<std::string> sets;  // what loaded it, for the RSS run
 };
 
+bool MatchesAny(const std::string& name, const std::vector<std::string>& patterns) {
+  for (const std::string& p : patterns)
+    if (fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
+  return false;
+}
+
 std::string DurationSet(double s) { return "/task/duration_s=" + NumberText(s, 17); }
 
 // Peak RSS [MB] of `forcebench run` of this one run without key frames, in a process of its
@@ -60,24 +62,9 @@ double PeakRssMb(const Job& job) {
     args.push_back("--set");
     args.push_back(s);
   }
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  double mb = -1.0;
-  if (err == 0) {
-    int status = 0;
-    rusage ru{};
-    if (wait4(pid, &status, 0, &ru) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      mb = static_cast<double>(ru.ru_maxrss) * 1024.0 / 1e6;  // ru_maxrss is in KiB; MB
-  }
+  // ru_maxrss of the child is in KiB; reported in MB.
+  const ChildResult child = SpawnAndWait("/proc/self/exe", args);
+  const double mb = child.Succeeded() ? child.usage.ru_maxrss * 1024.0 / 1e6 : -1.0;
   std::error_code ec;
   fs::remove_all(out, ec);
   if (mb < 0)
@@ -120,7 +107,9 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
                   "exp-clamped-dahi-exp shortened to 22 s)");
   AddPresetsOption(cmd);
   cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable");
-  cmd->add_option("--only", args->only, "bench only the runs matching this shell pattern");
+  cmd->add_option("--only", args->only,
+                  "bench only the runs matching this shell pattern (without scenarios: among the "
+                  "default runs)");
   cmd->add_option("--rounds", args->rounds, "timed rounds, each a harness and a raw loop")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
@@ -145,7 +134,15 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
         std::vector<std::string> sets = d.sets;
         sets.insert(sets.end(), args->sets.begin(), args->sets.end());
         if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
-        add({d.file}, sets, args->only.empty() ? std::vector<std::string>{d.run} : args->only);
+        // --only picks among the default runs.
+        if (args->only.empty() || MatchesAny(d.run, args->only)) add({d.file}, sets, {d.run});
+      }
+      if (jobs.empty()) {
+        std::string names;
+        for (const DefaultRun& d : Defaults())
+          names += (names.empty() ? "" : ", ") + std::string(d.run);
+        throw InputError("--only: matches none of the default runs (" + names +
+                         "); name scenario files to bench other runs");
       }
     } else {
       std::vector<std::string> sets = args->sets;

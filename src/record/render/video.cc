@@ -1,7 +1,5 @@
 // frames/*.png -> video.mp4 with ffmpeg, when ffmpeg is on PATH. ffmpeg runs as a child
 // process with no shell (paths are passed as arguments), no stdin and errors only.
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,15 +8,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/file_text.h"
+#include "core/spawn.h"
 #include "record/render/render_internal.h"
 #include "record/renderer.h"
-
-extern char** environ;
 
 namespace fb {
 namespace {
@@ -75,29 +72,11 @@ std::string render::AssembleVideoFfmpeg(const std::string& frames_dir, double fp
                                    "-f",
                                    "mp4",
                                    tmp};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, ffmpeg.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return "no video: cannot start " + ffmpeg + " (" + std::strerror(rc) + ")";
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  std::string err;
-  {
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    err = Trimmed(ss.str());
-  }
+  const ChildResult child = SpawnAndWait(ffmpeg, args, log);
+  if (child.spawn_error != 0)
+    return "no video: cannot start " + ffmpeg + " (" + std::strerror(child.spawn_error) + ")";
+  const int status = child.status;
+  const std::string err = Trimmed(FileText(log));
   std::error_code ec;
   std::filesystem::remove(log, ec);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
