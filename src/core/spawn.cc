@@ -27,7 +27,10 @@ ChildResult SpawnAndWait(const std::string& program, std::vector<std::string> ar
   r.spawn_error = posix_spawn(&pid, program.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (r.spawn_error != 0) return r;
-  while (wait4(pid, &r.status, 0, &r.usage) < 0 && errno == EINTR) {
+  while (wait4(pid, &r.status, 0, &r.usage) < 0) {
+    if (errno == EINTR) continue;
+    r.spawn_error = errno;  // e.g. ECHILD: the status is not known
+    break;
   }
   return r;
 }

@@ -11,7 +11,7 @@
 namespace fb {
 
 struct ChildResult {
-  int spawn_error = 0;  // errno of posix_spawn; the fields below are valid only when 0
+  int spawn_error = 0;  // errno of posix_spawn or wait4; the fields below are valid only when 0
   int status = 0;       // as waitpid reports it
   rusage usage{};       // the child's, from wait4 (ru_maxrss: its peak resident set, KiB)
   bool Succeeded() const {

@@ -74,7 +74,7 @@ std::string render::AssembleVideoFfmpeg(const std::string& frames_dir, double fp
                                    tmp};
   const ChildResult child = SpawnAndWait(ffmpeg, args, log);
   if (child.spawn_error != 0)
-    return "no video: cannot start " + ffmpeg + " (" + std::strerror(child.spawn_error) + ")";
+    return "no video: cannot run " + ffmpeg + " (" + std::strerror(child.spawn_error) + ")";
   const int status = child.status;
   const std::string err = Trimmed(FileText(log));
   std::error_code ec;
