@@ -5,6 +5,7 @@
 // The tool presses downwards (-z); forces are magnitudes of the normal contact force.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -32,6 +33,24 @@ struct ControlOutput {
   double z_c_m = 0.0;  // commanded tool position, world z [m]
   ControlStatus status = ControlStatus::kOk;
 };
+
+// The policy for an input that is NaN or infinite: Update returns its last output again (before
+// its first output, the reference where that is finite, else 0), flagged kInputNotFinite.
+// Returns true and sets *held when an input is not finite; false (and *held untouched) when all
+// are finite.
+inline bool HoldOnNonFiniteInput(const ControlInput& in, const ControlOutput& last, bool first,
+                                 ControlOutput* held) noexcept {
+  if (std::isfinite(in.t_s) && std::isfinite(in.f_e_N) && std::isfinite(in.f_d_N) &&
+      std::isfinite(in.x_d_m) && std::isfinite(in.z_d_m))
+    return false;
+  *held = last;
+  if (first) {
+    held->x_c_m = std::isfinite(in.x_d_m) ? in.x_d_m : 0.0;
+    held->z_c_m = std::isfinite(in.z_d_m) ? in.z_d_m : 0.0;
+  }
+  held->status = ControlStatus::kInputNotFinite;
+  return true;
+}
 
 // Values a controller reports in metrics.json beside its parameters (numbers or flags), e.g.
 // the σ used and the bound it is judged against.

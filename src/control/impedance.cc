@@ -67,16 +67,8 @@ void ImpedanceController::Reset() {
 }
 
 ControlOutput ImpedanceController::Update(const ControlInput& in) noexcept {
-  if (!std::isfinite(in.t_s) || !std::isfinite(in.f_e_N) || !std::isfinite(in.f_d_N) ||
-      !std::isfinite(in.x_d_m) || !std::isfinite(in.z_d_m)) {
-    ControlOutput held = s_.last;
-    if (s_.first) {  // nothing to hold yet: the reference where it is finite
-      held.x_c_m = std::isfinite(in.x_d_m) ? in.x_d_m : 0.0;
-      held.z_c_m = std::isfinite(in.z_d_m) ? in.z_d_m : 0.0;
-    }
-    held.status = ControlStatus::kInputNotFinite;
-    return held;
-  }
+  ControlOutput held;
+  if (HoldOnNonFiniteInput(in, s_.last, s_.first, &held)) return held;
   const double T = period_s_;
   const double m_d = p_.m_d_kg, b_d = p_.b_d_N_s_per_m, k_d = p_.k_d_N_per_m;
   const double df = in.f_e_N - in.f_d_N;
