@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "core/patterns.h"
 #include "gate/baseline.h"
 #include "scenario/json_strict.h"
 
@@ -25,7 +26,7 @@ int DoBaseline(const BaselineArgs& a) {
     throw InputError(a.out + ": exists; pass --update to refresh the baseline on purpose");
   gate::RunSet runs;
   for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile))
-    if (gate::MatchesAny(name, a.only)) runs[name] = doc;
+    if (MatchesAny(name, a.only)) runs[name] = doc;
   if (runs.empty()) throw InputError("baseline: no run matches the given patterns");
   for (const std::string& m : a.metrics) gate::CheckGatedPointer(m, "--metric", m);
 

@@ -1,5 +1,4 @@
 // forcebench bench [SCENARIO...] : the harness against MuJoCo alone (runner/bench.h).
-#include <fnmatch.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/errors.h"
+#include "core/patterns.h"
 #include "core/spawn.h"
 #include "core/text.h"
 #include "record/result_folder.h"
@@ -39,12 +39,6 @@ struct Job {
   Scenario scenario;
   std::vector<std::string> sets;  // what loaded it, for the RSS run
 };
-
-bool MatchesAny(const std::string& name, const std::vector<std::string>& patterns) {
-  for (const std::string& p : patterns)
-    if (fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
-  return false;
-}
 
 std::string DurationSet(double s) { return "/task/duration_s=" + NumberText(s, 17); }
 
@@ -134,8 +128,8 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
         std::vector<std::string> sets = d.sets;
         sets.insert(sets.end(), args->sets.begin(), args->sets.end());
         if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
-        // --only picks among the default runs.
-        if (args->only.empty() || MatchesAny(d.run, args->only)) add({d.file}, sets, {d.run});
+        // --only picks among the default runs (none given: all three).
+        if (MatchesAny(d.run, args->only)) add({d.file}, sets, {d.run});
       }
       if (jobs.empty()) {
         std::string names;

@@ -1,12 +1,11 @@
 #include "gate/baseline.h"
 
-#include <fnmatch.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "core/errors.h"
+#include "core/patterns.h"
 #include "core/text.h"
 #include "gate/json_read.h"
 
@@ -140,13 +139,6 @@ Tolerance TolerancePolicy::For(const std::string& run, const std::string& pointe
     if (j.contains("direction")) t.direction = ParseDirection(j["direction"], "", "");
   }
   return t;
-}
-
-bool MatchesAny(const std::string& name, const std::vector<std::string>& patterns) {
-  if (patterns.empty()) return true;
-  for (const std::string& p : patterns)
-    if (fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
-  return false;
 }
 
 Baseline ParseBaseline(const json& doc, const std::string& src) {

@@ -79,7 +79,4 @@ std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs
 std::vector<BaselineRow> NewRuns(const std::vector<Baseline>& baselines, const RunSet& runs,
                                  const std::vector<std::string>& only = {});
 
-// Shell-pattern match on run names (fnmatch); an empty list matches everything.
-bool MatchesAny(const std::string& name, const std::vector<std::string>& patterns);
-
 }  // namespace fb::gate

@@ -1,6 +1,5 @@
 // Strict scenario loading: unknown keys, wrong types, out-of-range values and cross-field
 // inconsistencies are errors naming the JSON pointer and the allowed range (SPEC §6).
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <cctype>
@@ -9,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/patterns.h"
 #include "core/text.h"
 #include "core/ticks.h"
 #include "scenario/json_strict.h"
@@ -610,10 +610,7 @@ std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const json&
   std::vector<Scenario> out;
   for (Planned& p : docs) {
     const std::string planned = name + p.suffix;
-    if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& pat) {
-          return fnmatch(pat.c_str(), planned.c_str(), 0) == 0;
-        }))
-      continue;
+    if (!MatchesAny(planned, only)) continue;
     for (const Override& o : after_merge) ApplyOverride(p.cx, p.doc, o);
     // Overrides may touch the header too (/name, /seed, a key that does not exist): check again.
     out.push_back(Validate(p.cx, schema, p.doc, CheckHeader(p.cx, p.doc) + p.suffix));
