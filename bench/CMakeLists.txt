@@ -11,3 +11,9 @@ add_executable(sweep_bench sweep_bench.cc)
 target_link_libraries(sweep_bench PRIVATE fb_sweep benchmark::benchmark)
 target_compile_options(sweep_bench PRIVATE ${FB_WARNINGS})
 target_compile_definitions(sweep_bench PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The tape model's cost, the default against the former (uniform, N = 40) one.
+add_executable(tape_bench tape_bench.cc)
+target_link_libraries(tape_bench PRIVATE fb_runner benchmark::benchmark)
+target_compile_options(tape_bench PRIVATE ${FB_WARNINGS})
+target_compile_definitions(tape_bench PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

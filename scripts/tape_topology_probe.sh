@@ -2,11 +2,12 @@
 # A measurement for the tape's cost (README "Not done: a tape model at half the cost"), not part
 # of forcebench: the clamped-clamped tape in two kinematic trees, with a capsule pressing 3 N at
 # midspan (gravity off), simulated by plain MuJoCo.
-#   chain: the shipped layout, one chain from the near clamp's hinge to the far end cap, which
-#          is welded to the world (axially free);
+#   chain: the layout before the far clamp became two tendon equalities (README "The tape's
+#          cost"): one chain from the near clamp's hinge to the far end cap, which is welded to
+#          the world on an axial slide;
 #   mid:   rooted at midspan (slide x, slide z, hinge y to the world), two branches of N/2
 #          segments, each ending in a welded end cap (the near one axially fixed).
-# Both have the same hinge stiffnesses (EI/l inside, 2EI/l at the clamps) and damping, so the
+# Both have the same hinge stiffnesses (uniform: EI/l inside, 2EI/l at the clamps) and damping, so the
 # same beam; the mass matrix of "mid" is two blocks of half the depth. Prints, per tree and N,
 # the midspan stiffness against 192EI/L^3 = 512 N/m and the instructions per physics step
 # (callgrind) relative to the chain at N = 40. The capsule touches 1 mm off the midspan hinge, so

@@ -1,10 +1,11 @@
 // The steel tape workpiece against Euler-Bernoulli beam theory (SPEC §4, §11), at the default
-// segment count: static stiffness within 2 % for five load cases, the first bending frequency
-// within 5 %, the self-weight sag, the stage, the roller contact and the parameter table.
+// discretisation: static stiffness within 2 % for five load cases and along the roller's path,
+// the first bending frequency within 5 %, the self-weight sag, the stage, the roller contact,
+// the hinge weights as a quadrature rule and the parameter table.
 // Stiffness tests run with gravity off (statics are linear, so the sag would only shift the
 // origin); the sag tests run with gravity on. Every simulation must be free of MuJoCo warnings.
 //
-// The convergence study (error and cost against N) is the disabled test
+// The convergence study (error and cost against N and the hinge weights) is the disabled test
 // TapeConvergence.DISABLED_Table; scripts/tape_convergence.sh builds and runs it.
 #include <gtest/gtest.h>
 
@@ -119,6 +120,87 @@ TEST_F(TapeBeamTest, ClampedPlusEndSpringStiffness) {
   soft.support_stiffness_N_per_m = 20.0;
   CheckStatic("clamped + 20 N/m end spring, a=0.3", ProbeSupport::kClampedSpring, 0.3,
               beam::ClampedSpring(EI, L, 0.3, 20.0), soft);
+}
+
+// A load anywhere on the suite's roller path (midspan to 0.15 m beyond), not only at the nodes
+// the table's cases fall on: the chain is stiffer or softer between its hinges.
+TEST_F(TapeBeamTest, StiffnessAlongTheRollerPath) {
+  const TapeParams p = PaperTape();
+  const double EI = p.BendingStiffness_N_m2(), L = p.length_m, ks = p.support_stiffness_N_per_m;
+  double worst_cc = 0.0, worst_sp = 0.0;
+  for (int i = 0; i <= 12; ++i) {
+    const double a = L / 2 + 0.15 * i / 12.0;
+    const double k_cc = beam::ClampedClamped(EI, L, a), k_sp = beam::ClampedSpring(EI, L, a, ks);
+    const StaticProbeResult cc =
+        ProbeStaticStiffness(p, ProbeSupport::kClampedClamped, a, ForceFor(k_cc));
+    const StaticProbeResult sp =
+        ProbeStaticStiffness(p, ProbeSupport::kClampedSpring, a, ForceFor(k_sp));
+    EXPECT_TRUE(cc.warnings.empty() && sp.warnings.empty())
+        << Join(cc.warnings) << Join(sp.warnings);
+    const double e_cc = cc.stiffness_N_per_m / k_cc - 1.0, e_sp = sp.stiffness_N_per_m / k_sp - 1.0;
+    if (std::fabs(e_cc) > std::fabs(worst_cc)) worst_cc = e_cc;
+    if (std::fabs(e_sp) > std::fabs(worst_sp)) worst_sp = e_sp;
+  }
+  std::printf(
+      "[tape] roller path a = 0.25-0.40 m, worst: clamped %+.3f %%, clamp + spring %+.3f %%\n",
+      100.0 * worst_cc, 100.0 * worst_sp);
+  EXPECT_LT(std::fabs(worst_cc), kStiffnessTolerance);
+  EXPECT_LT(std::fabs(worst_sp), kStiffnessTolerance);
+}
+
+// The quadrature behind the hinges (TapeParams::HingeWeight): every rule integrates a constant
+// and a line exactly; Gregory's and Simpson's also a cubic, which the trapezoid rule misses by
+// ℓ²/12 [f′] (Euler-Maclaurin).
+TEST(TapeParams, HingeWeightsAreAQuadratureRule) {
+  for (HingeWeights rule :
+       {HingeWeights::kUniform, HingeWeights::kGregory, HingeWeights::kSimpson}) {
+    TapeParams p;
+    p.hinge_weights = rule;
+    for (int n : {8, 10, 24, 28, 40, 80}) {
+      p.segments = n;
+      const double h = 1.0 / n;
+      double sum = 0.0, line = 0.0, cubic = 0.0;
+      for (int i = 0; i <= n; ++i) {
+        const double w = p.HingeWeight(i) * h, x = i * h;
+        EXPECT_GT(w, 0.0);
+        sum += w;
+        line += w * x;
+        cubic += w * x * x * x;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-12) << n;
+      EXPECT_NEAR(line, 0.5, 1e-12) << n;
+      const double trapezoid_error = rule == HingeWeights::kUniform ? h * h / 12.0 * 3.0 : 0.0;
+      EXPECT_NEAR(cubic - 0.25, trapezoid_error, 1e-12) << n;
+    }
+  }
+  TapeParams p;  // the default: gregory, N = 40
+  EXPECT_DOUBLE_EQ(p.HingeWeight(0), 17.0 / 48.0);
+  EXPECT_DOUBLE_EQ(p.HingeWeight(37), 49.0 / 48.0);
+  EXPECT_DOUBLE_EQ(p.HingeWeight(20), 1.0);
+  EXPECT_DOUBLE_EQ(p.HingeStiffness_N_m_per_rad(40),
+                   p.BendingStiffness_N_m2() / (17.0 / 48.0 * p.SegmentLength_m()));
+  EXPECT_THROW(p.HingeWeight(41), std::out_of_range);
+  p.segments = 7;  // the smallest N whose two ends' corrections do not overlap
+  double sum = 0.0;
+  for (int i = 0; i <= 7; ++i) sum += p.HingeWeight(i);
+  EXPECT_NEAR(sum, 7.0, 1e-12);
+}
+
+TEST(TapeParams, HingeWeightsNeedASegmentCountThatSuitsThem) {
+  TapeParams p;
+  SectionContext cx;
+  cx.timestep_s = 0.0005;
+  EXPECT_EQ(CheckTape(p, cx), "");
+  p.segments = 6;
+  std::string err = CheckTape(p, cx);
+  EXPECT_EQ(err.rfind("segments: 6 with hinge_weights = gregory", 0), 0u) << err;
+  p.hinge_weights = HingeWeights::kSimpson;
+  EXPECT_EQ(CheckTape(p, cx), "");
+  p.segments = 27;
+  err = CheckTape(p, cx);
+  EXPECT_EQ(err.rfind("segments: 27 with hinge_weights = simpson", 0), 0u) << err;
+  p.hinge_weights = HingeWeights::kUniform;
+  EXPECT_EQ(CheckTape(p, cx), "");
 }
 
 TEST_F(TapeBeamTest, CantileverFirstBendingFrequency) {
@@ -290,7 +372,9 @@ TEST(TapeParams, DeclarationRoundTripsTheStructDefaults) {
   EXPECT_EQ(from.stage.profile, d.stage.profile);
   EXPECT_EQ(from.stage.amplitude_m, d.stage.amplitude_m);
   EXPECT_EQ(from.contact_impedance, d.contact_impedance);
-  EXPECT_EQ(table.size(), 22u);
+  EXPECT_EQ(from.hinge_weights, d.hinge_weights);
+  EXPECT_EQ(from.hinge_armature_kg_m2, d.hinge_armature_kg_m2);
+  EXPECT_EQ(table.size(), 23u);
   const ParamSpec* support = FindParam(table, "support");
   ASSERT_NE(support, nullptr);
   EXPECT_EQ(support->default_choice, "clamped");
@@ -306,19 +390,50 @@ TEST_F(TapeConvergence, DISABLED_Table) {
   const double f1 = beam::CantileverFrequencyHz(EI, base.MassPerLength_kg_per_m(), L);
   auto err = [](double measured, double theory) { return 100.0 * (measured - theory) / theory; };
   std::printf(
-      "\n| N | tip 3EI/L³ | clamped mid 192EI/L³ | simply supp. mid 48EI/L³ | clamped a=0.2 m | "
-      "clamp+spring mid | f₁ cantilever | roller 3 N mid | wall ms per sim s (clamped) | "
-      "wall ms per sim s (moving elastic) |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (int n : {10, 20, 30, 40, 50, 60, 80}) {
+      "\n| hinge weights | N | tip 3EI/L³ | clamped mid 192EI/L³ | simply supp. mid 48EI/L³ | "
+      "clamped a=0.2 m | clamp+spring mid | path, clamped | path, clamp+spring | f₁ "
+      "cantilever | roller 3 N mid | wall ms per sim s (clamped) | wall ms per sim s (moving "
+      "elastic) |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  struct Row {
+    HingeWeights rule;
+    int n;
+    double armature;
+  };
+  std::vector<Row> rows;
+  // The armature's share of the f₁ error grows with ℓ; the Simpson rows scale it with N.
+  for (HingeWeights rule : {HingeWeights::kUniform, HingeWeights::kGregory})
+    for (int n : {10, 20, 30, 40, 50, 60, 80}) rows.push_back({rule, n, 1e-4});
+  for (int n : {16, 20, 24, 28, 32, 40}) rows.push_back({HingeWeights::kSimpson, n, 1e-4 * n / 40});
+  for (const Row& row : rows) {
     TapeParams p = base;
-    p.segments = n;
+    p.segments = row.n;
+    p.hinge_weights = row.rule;
+    p.hinge_armature_kg_m2 = row.armature;
+    const int n = row.n;
     std::vector<std::string> warnings;
     auto stat = [&](ProbeSupport s, double a, double k) {
       const StaticProbeResult r = ProbeStaticStiffness(p, s, a, ForceFor(k));
       warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       return err(r.stiffness_N_per_m, k);
     };
+    // The error range over loads every 5 mm on the roller's path (midspan to 0.15 m beyond):
+    // a rigid segment cannot bend under the load, so the stiffness ripples between hinges.
+    auto path_range = [&](ProbeSupport s, auto theory) {
+      double lo = 1e9, hi = -1e9;
+      for (int i = 0; i <= 30; ++i) {
+        const double a = L / 2 + 0.005 * i, e = stat(s, a, theory(a));
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+      }
+      char text[64];
+      std::snprintf(text, sizeof(text), "%+.2f … %+.2f %%", lo, hi);
+      return std::string(text);
+    };
+    const std::string path_cc = path_range(
+        ProbeSupport::kClampedClamped, [&](double a) { return beam::ClampedClamped(EI, L, a); });
+    const std::string path_sp = path_range(
+        ProbeSupport::kClampedSpring, [&](double a) { return beam::ClampedSpring(EI, L, a, ks); });
     const double e_tip = stat(ProbeSupport::kCantilever, L, beam::Cantilever(EI, L, L));
     const double e_cc =
         stat(ProbeSupport::kClampedClamped, L / 2, beam::ClampedClamped(EI, L, L / 2));
@@ -344,17 +459,18 @@ TEST_F(TapeConvergence, DISABLED_Table) {
     moving.support = TapeSupport::kMovingElastic;
     const double cost_me = cost(moving);
     std::printf(
-        "| %d | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %.0f "
-        "| "
-        "%.0f |\n",
-        n, e_tip, e_cc, e_ss, e_off, e_sp, err(fr.frequency_Hz, f1),
+        "| %s | %d | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %+.2f %% | %s | %s | %+.2f %% | "
+        "%+.2f %% | %.0f | %.0f |\n",
+        EnumName(TapeParams::HingeWeightsChoice(), row.rule).c_str(), n, e_tip, e_cc, e_ss, e_off,
+        e_sp, path_cc.c_str(), path_sp.c_str(), err(fr.frequency_Hz, f1),
         err(rr.stiffness_N_per_m, beam::ClampedClamped(EI, L, L / 2)), 1e3 * cost_cc,
         1e3 * cost_me);
     EXPECT_TRUE(warnings.empty()) << "N = " << n << ": " << Join(warnings);
   }
   std::printf(
       "\nErrors are (measured − theory)/theory, gravity off; cost is one core, timestep 0.5 ms, "
-      "Euler, gravity on, roller pressing 3 N at midspan (fastest of three 2 s runs).\n");
+      "Euler, gravity on, roller pressing 3 N at midspan (fastest of three 2 s runs). Armature "
+      "1e-4 kg m², 1e-4 N/40 on the simpson rows.\n");
 }
 
 }  // namespace

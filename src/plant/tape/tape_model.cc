@@ -18,12 +18,12 @@ std::string V3(double a, double b, double c) {
 
 std::string Indent(int depth) { return std::string(2 * depth + 4, ' '); }
 
-// The welded end cap (the far clamp's jaw) is heavy so that the weld's soft-constraint
-// stiffness, which MuJoCo scales with the constrained body's inertia, is orders of magnitude
-// above the tape's. Its mass is on its geom so that any compiler inertiafromgeom setting keeps it.
-constexpr double kEndCapMass_kg = 1.0;
-// The impedance of the far-clamp weld (solimp d): as stiff as MuJoCo allows in practice.
-constexpr double kClampImpedance = 0.999;
+// The far clamp's height anchor lies this far below the tape end: the tendon's length then
+// changes by Δx² / (2 × 1 m) when the end slides by Δx, 5e-9 m for the 0.1 mm of a deflected
+// tape, so the clamp holds the height and leaves the end axially free.
+constexpr double kClampAnchorDepth_m = 1.0;
+// The impedance of the far-clamp equalities (solimp d): as stiff as MuJoCo allows in practice.
+constexpr double kClampImpedance = 0.9999;
 
 }  // namespace
 
@@ -33,13 +33,11 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
     throw std::invalid_argument("tape segments must be in [1, " + std::to_string(kMaxTapeSegments) +
                                 "], got " + std::to_string(n));
   const double len = p.SegmentLength_m();
-  const double k_hinge = p.HingeStiffness_N_m_per_rad();
   const double beta = p.StiffnessDampingCoefficient_s();
   const double seg_mass = p.MassPerLength_kg_per_m() * len;
   const double z_axis = p.top_z_m - 0.5 * p.thickness_m;  // neutral axis at rest
   const double x_far = p.clamp_x_m + p.length_m;
   const bool clamped = p.support == TapeSupport::kClamped;
-  const double k_clamp = 2.0 * k_hinge;
 
   MjcfFragment f;
   f.asset =
@@ -66,7 +64,7 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   for (int i = 0; i < n; ++i) {
     const int depth = i;
     const std::string id = std::to_string(i);
-    const double k = (i == 0) ? k_clamp : k_hinge;
+    const double k = p.HingeStiffness_N_m_per_rad(i);
     w << Indent(depth) << "<body name=\"tape_seg" << id << "\" pos=\""
       << (i == 0 ? V3(p.clamp_x_m, 0.0, z_axis) : V3(len, 0.0, 0.0)) << "\""
       << (i == 0 ? " childclass=\"tape\"" : "") << ">\n";
@@ -83,18 +81,28 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   const int depth = n;
   w << Indent(depth) << "<site name=\"tape_tip\" pos=\"" << V3(len, 0.0, 0.0) << "\"/>\n";
   if (clamped) {
+    // The part of the tape inside the far jaw: a light body on the far clamp's hinge, held by
+    // the two equalities below. Its mass only keeps MuJoCo's inertia checks and the
+    // constraints' scaling sound; it moves by micrometres.
+    const double k_clamp = p.HingeStiffness_N_m_per_rad(n);
     w << Indent(depth) << "<body name=\"tape_endcap\" pos=\"" << V3(len, 0.0, 0.0) << "\">\n";
     w << Indent(depth + 1) << "<joint name=\"tape_endcap_hinge\" stiffness=\""
       << MjcfNumber(k_clamp) << "\" damping=\"" << MjcfNumber(beta * k_clamp) << "\"/>\n";
-    w << Indent(depth + 1)
-      << "<joint name=\"tape_endcap_slide\" type=\"slide\" axis=\"1 0 0\" armature=\"0\"/>\n";
-    w << Indent(depth + 1) << "<geom name=\"tape_clamp_far\" type=\"box\" material=\"tape_clamp\" "
-      << "mass=\"" << MjcfNumber(kEndCapMass_kg) << "\" pos=\"" << V3(0.015, 0.0, 0.0)
-      << "\" size=\"" << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006)
+    w << Indent(depth + 1) << "<inertial pos=\"" << V3(0.5 * len, 0.0, 0.0) << "\" mass=\""
+      << MjcfNumber(seg_mass) << "\" diaginertia=\""
+      << V3(seg_mass * len * len / 12.0, seg_mass * len * len / 12.0, seg_mass * len * len / 12.0)
       << "\"/>\n";
     w << Indent(depth) << "</body>\n";
   }
   for (int i = n - 1; i >= 0; --i) w << Indent(i) << "</body>\n";
+  if (clamped) {
+    w << "    <geom name=\"tape_clamp_far\" class=\"tape\" type=\"box\" material=\"tape_clamp\" "
+         "pos=\""
+      << V3(x_far + 0.015, 0.0, z_axis) << "\" size=\""
+      << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
+    w << "    <site name=\"tape_far_clamp_anchor\" class=\"tape\" pos=\""
+      << V3(x_far, 0.0, z_axis - kClampAnchorDepth_m) << "\"/>\n";
+  }
 
   if (!clamped) {
     const double z_base = z_axis - p.support_spring_length_m;
@@ -114,9 +122,23 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
                "    </spatial>\n";
     f.sensor = "    <tendonpos name=\"tape_spring_length\" tendon=\"tape_support_spring\"/>\n";
   } else {
-    f.equality = "    <weld name=\"tape_far_clamp\" body1=\"tape_endcap\" solref=\"" +
-                 MjcfNumber(p.clamp_timeconst_s) + " 1\" solimp=\"" + MjcfNumber(kClampImpedance) +
-                 " " + MjcfNumber(kClampImpedance) + " 0.001\"/>\n";
+    // The far clamp: the jaw's angle (the sum of every hinge angle, the end cap's included)
+    // and the tape end's height (its distance to an anchor far below) are held at their
+    // values in the straight tape; the end stays free to slide along the tape.
+    std::string angle = "    <fixed name=\"tape_far_clamp_angle\" group=\"3\">\n";
+    for (int i = 0; i < n; ++i)
+      angle += "      <joint joint=\"tape_hinge" + std::to_string(i) + "\" coef=\"1\"/>\n";
+    angle += "      <joint joint=\"tape_endcap_hinge\" coef=\"1\"/>\n    </fixed>\n";
+    f.tendon = angle +
+               "    <spatial name=\"tape_far_clamp_height\" group=\"3\" rgba=\"0 0 0 0\">\n"
+               "      <site site=\"tape_tip\"/>\n"
+               "      <site site=\"tape_far_clamp_anchor\"/>\n"
+               "    </spatial>\n";
+    const std::string sol =
+        "\" polycoef=\"0 0 0 0 0\" solref=\"" + MjcfNumber(p.clamp_timeconst_s) + " 1\" solimp=\"" +
+        MjcfNumber(kClampImpedance) + " " + MjcfNumber(kClampImpedance) + " 0.001\"/>\n";
+    f.equality = "    <tendon name=\"tape_far_clamp_angle\" tendon1=\"tape_far_clamp_angle" + sol +
+                 "    <tendon name=\"tape_far_clamp_height\" tendon1=\"tape_far_clamp_height" + sol;
   }
   f.sensor += "    <framepos name=\"tape_tip_pos\" objtype=\"site\" objname=\"tape_tip\"/>\n";
   w.flush();

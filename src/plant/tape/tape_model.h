@@ -6,14 +6,18 @@
 //
 // Modelling (validated against beam theory in tests/tape_beam_test.cc):
 // - segment i (body tape_seg<i>, geom tape_seg<i>) spans x ∈ [x0 + iℓ, x0 + (i+1)ℓ], ℓ = L/N;
-//   hinge tape_hinge<i> sits at its near end. An interior hinge lumps the bending of the beam
-//   over one segment length (half a segment each side), so its stiffness is EI/ℓ (Hencky bar
-//   chain); the clamp hinge tape_hinge0 lumps only the half segment on the tape's side, so it
-//   gets EI/(ℓ/2) = 2EI/ℓ (and so does the far clamp's hinge).
-// - clamped far end: an end cap (body tape_endcap) hangs on the last segment by a hinge of 2EI/ℓ
-//   and an axial slide, and is welded to the world. The slide makes the far clamp axially free:
-//   an inextensible chain between two axially fixed points cannot deflect without violating
-//   the weld, so a fully fixed clamp would measure the weld's softness, not bending.
+//   hinge tape_hinge<i> sits at its near end, node i. A hinge lumps the bending of the beam
+//   around its node: its stiffness EI / (w_i ℓ) takes w_i from a quadrature rule over the nodes
+//   (TapeParams::HingeWeight: uniform is the Hencky bar chain, EI/ℓ inside and 2EI/ℓ at the
+//   clamps, which lump half a segment; corrected reaches its accuracy with fewer segments).
+// - clamped far end: a light end cap (body tape_endcap, the tape inside the far jaw) hangs on
+//   the last segment by the far clamp's hinge (node N). Two tendon equalities hold it: the
+//   fixed tendon tape_far_clamp_angle (the sum of all hinge angles, the cap's orientation) at
+//   0, and the spatial tendon tape_far_clamp_height from the tape end to an anchor 1 m below
+//   at its length, which fixes the end's height and leaves it free to slide along the tape
+//   (an inextensible chain between two axially fixed points cannot deflect, so a fully fixed
+//   clamp would measure the constraint's softness, not bending). Two constraint rows and one
+//   degree of freedom, where a welded cap on a slide would cost six rows and two.
 // - elastic far end: a spatial tendon (tape_support_spring) from the tip site tape_tip down to
 //   the site tape_spring_base on the mocap body tape_stage, with the spring's stiffness and
 //   damping. Its rest length equals the initial distance, so the straight tape is unloaded.

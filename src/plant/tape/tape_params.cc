@@ -1,7 +1,9 @@
 #include "plant/tape/tape_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "plant/mujoco/model_files.h"
 
@@ -37,6 +39,38 @@ double TapeParams::StiffnessDampingCoefficient_s() const {
   return 2.0 * damping_ratio / CantileverOmega1_rad_per_s();
 }
 
+double TapeParams::HingeWeight(int node) const {
+  const int n = segments;
+  if (node < 0 || node > n) throw std::out_of_range("tape hinge node " + std::to_string(node));
+  const int from_end = std::min(node, n - node);
+  switch (hinge_weights) {
+    case HingeWeights::kUniform:
+      return from_end == 0 ? 0.5 : 1.0;
+    case HingeWeights::kGregory: {
+      constexpr double kEnd[4] = {17.0 / 48.0, 59.0 / 48.0, 43.0 / 48.0, 49.0 / 48.0};
+      return from_end < 4 ? kEnd[from_end] : 1.0;
+    }
+    case HingeWeights::kSimpson:
+      return from_end == 0 ? 1.0 / 3.0 : (node % 2 == 1 ? 4.0 / 3.0 : 2.0 / 3.0);
+  }
+  return 1.0;
+}
+
+const EnumChoice<HingeWeights>& TapeParams::HingeWeightsChoice() {
+  static const EnumChoice<HingeWeights> kChoice = ChoiceOf<HingeWeights>(
+      "hinge_weights",
+      {{"uniform", HingeWeights::kUniform},
+       {"gregory", HingeWeights::kGregory},
+       {"simpson", HingeWeights::kSimpson}},
+      "how the hinges share the bending compliance, as the weights of a quadrature rule: "
+      "uniform (EI/l inside, 2EI/l at the clamps: the trapezoid rule), gregory (the trapezoid "
+      "rule with Gregory's end corrections: the same chain with four corrected hinges at each "
+      "end, more accurate at the same cost) or simpson (Simpson's rule, N even: exact for "
+      "loads at even nodes, so the beam cases hold at a smaller N, where the stiffness varies "
+      "more between hinges; see scripts/tape_convergence.sh)");
+  return kChoice;
+}
+
 const EnumChoice<TapeSupport>& TapeParams::SupportChoice() {
   static const EnumChoice<TapeSupport> kChoice = ChoiceOf<TapeSupport>(
       "support",
@@ -63,6 +97,13 @@ const EnumChoice<StageProfile>& TapeParams::StageProfileChoice() {
 std::string CheckTape(const TapeParams& p, const SectionContext& cx) {
   std::string err = CheckTimeConstant("contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s);
   if (err.empty()) err = CheckTimeConstant("clamp_timeconst_s", p.clamp_timeconst_s, cx.timestep_s);
+  if (err.empty() && p.hinge_weights == HingeWeights::kGregory && p.segments < 7)
+    err = "segments: " + std::to_string(p.segments) +
+          " with hinge_weights = gregory; Gregory's four end corrections at each end need at "
+          "least 7 segments (or set hinge_weights to uniform)";
+  if (err.empty() && p.hinge_weights == HingeWeights::kSimpson && p.segments % 2 != 0)
+    err = "segments: " + std::to_string(p.segments) +
+          " with hinge_weights = simpson; Simpson's rule pairs the segments, so N must be even";
   return err;
 }
 

@@ -17,6 +17,8 @@ namespace fb {
 
 enum class TapeSupport { kClamped, kElastic, kMovingElastic };
 enum class StageProfile { kNone, kSine, kTriangle };
+// How the chain's hinges share the bending compliance (see TapeParams::HingeWeight).
+enum class HingeWeights { kUniform, kGregory, kSimpson };
 
 // The linear stage that carries the far-end spring's base (support = moving_elastic).
 struct TapeStageMotion {
@@ -44,10 +46,13 @@ struct TapeParams {
   // gets damping c = β k (stiffness-proportional, β = 2 ζ / ω₁ of the analytic cantilever).
   double damping_ratio = 0.02;
 
-  // Discretisation: N rigid box segments, hinges about y between them with stiffness EI/ℓ (the
-  // clamp hinges 2EI/ℓ), each hinge with a small armature that keeps a stiff roller contact on
-  // the light segments from chattering at 0.25-1 ms steps (see the table row for its cost).
+  // Discretisation: N rigid box segments of length ℓ = L/N, a hinge about y at each of the N + 1
+  // nodes x_i = iℓ (the two clamp hinges included) with stiffness EI / (w_i ℓ), each with a
+  // small armature that keeps a stiff roller contact on the light segments from chattering at
+  // 0.25-1 ms steps. The weights w_i are those of a quadrature rule: a chain's deflection at
+  // x is Σ w_i ℓ (x − x_i)₊ κ(x_i), the rule applied to ∫ (x − s)₊ κ(s) ds (HingeWeight).
   int segments = 40;
+  HingeWeights hinge_weights = HingeWeights::kGregory;
   double hinge_armature_kg_m2 = 1e-4;
 
   // The far end.
@@ -56,7 +61,7 @@ struct TapeParams {
   double support_damping_N_s_per_m = 0.5;    // its viscous damping
   double support_spring_length_m = 0.1;      // its rest length; its base sits this far below
   TapeStageMotion stage;                     // moving_elastic only
-  double clamp_timeconst_s = 0.002;          // far clamp weld solref (support = clamped)
+  double clamp_timeconst_s = 0.002;          // far clamp equalities' solref (clamped)
 
   // Placement (world frame, see the file comment).
   double clamp_x_m = -0.25;
@@ -74,8 +79,17 @@ struct TapeParams {
   double BendingStiffness_N_m2() const { return youngs_modulus_Pa * SecondMomentOfArea_m4(); }
   double MassPerLength_kg_per_m() const { return density_kg_per_m3 * width_m * thickness_m; }
   double SegmentLength_m() const { return length_m / segments; }
-  // Interior hinge stiffness EI/ℓ [N·m/rad]; the clamp hinges get twice this.
-  double HingeStiffness_N_m_per_rad() const { return BendingStiffness_N_m2() / SegmentLength_m(); }
+  // Quadrature weight w_i of node i in [0, N] (in units of ℓ; they sum to N):
+  //   uniform: the trapezoid rule (Hencky's bar chain): 1/2 at the clamps, 1 inside;
+  //   gregory: the trapezoid rule with Gregory's end corrections, exact for cubics: 17/48,
+  //            59/48, 43/48, 49/48 from each end, 1 inside (N >= 7);
+  //   simpson: Simpson's rule, 1/3, 4/3, 2/3, 4/3, …, 1/3 (N even): a load at an even node is
+  //            exact, but a load between nodes errs more than with uniform inner weights.
+  double HingeWeight(int node) const;
+  // Stiffness EI / (w_i ℓ) of the hinge at node i [N·m/rad].
+  double HingeStiffness_N_m_per_rad(int node) const {
+    return BendingStiffness_N_m2() / (HingeWeight(node) * SegmentLength_m());
+  }
   // First bending angular frequency of the clamped-free strip (Euler-Bernoulli) [rad/s].
   double CantileverOmega1_rad_per_s() const;
   // β of the stiffness-proportional damping [s]: hinge damping = β × hinge stiffness.
@@ -100,9 +114,11 @@ struct TapeParams {
              "<= 0.02 at N = 80 and 1 ms"));
     v(segments,
       Integer("segments", 4, kMaxTapeSegments,
-              "number N of rigid segments of the hinged chain; stiffness error falls as 1/N^2 "
-              "(40: the SPEC 4 cases within 0.6 %, a load 0.1 m from a clamp 1.3 %; see "
-              "scripts/tape_convergence.sh)"));
+              "number N of rigid segments of the hinged chain (>= 7 with gregory hinge "
+              "weights, even with simpson); the stiffness error falls as 1/N^2 (40, gregory: "
+              "the SPEC 4 cases within 0.3 %, a load anywhere on the roller's path within "
+              "0.4 %; see scripts/tape_convergence.sh)"));
+    v(hinge_weights, HingeWeightsChoice());
     v(hinge_armature_kg_m2,
       NonNegative("hinge_armature_kg_m2",
                   "rotor inertia added to every hinge, a numerical regulariser: without it "
@@ -132,9 +148,10 @@ struct TapeParams {
       NonNegative("stage_start_s", "time at which the stage starts moving (at phase 0, rising)"));
     v(clamp_timeconst_s,
       Number("clamp_timeconst_s", 1e-5, 1.0,
-             "MuJoCo solref time constant of the far clamp's weld (support = clamped); >= 2 "
-             "timestep_s. The weld holds a 1 kg jaw, so even 0.02 s softens the clamped "
-             "tape by < 0.01 %"));
+             "MuJoCo solref time constant of the far clamp's two equalities (support = "
+             "clamped); >= 2 timestep_s. They hold the light tape end, so a slower one softens "
+             "the clamp: against 0.001, 0.002 lowers the stiffness 0.1 m from the far clamp by "
+             "0.02 %, 0.02 by 2.4 %"));
     v(clamp_x_m, Number("clamp_x_m", -10.0, 10.0,
                         "world x of the clamped (near) end; the tape extends along +x"));
     v(top_z_m, Number("top_z_m", -10.0, 10.0,
@@ -149,9 +166,11 @@ struct TapeParams {
   }
   static const EnumChoice<TapeSupport>& SupportChoice();
   static const EnumChoice<StageProfile>& StageProfileChoice();
+  static const EnumChoice<HingeWeights>& HingeWeightsChoice();
 };
 
-// The tape's time constants are ones MuJoCo does not clamp (>= 2 timestep_s).
+// The tape's time constants are ones MuJoCo does not clamp (>= 2 timestep_s), and N suits the
+// hinge weights (gregory: N >= 7, simpson: N even).
 std::string CheckTape(const TapeParams& p, const SectionContext& cx);
 
 }  // namespace fb
