@@ -13,7 +13,6 @@
 // CPU time of the calling thread, so a busy machine disturbs the ratios little; for
 // instruction counts run `forcebench bench` under valgrind --tool=callgrind (see the README).
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <string>
@@ -23,12 +22,6 @@
 #include "runner/schema.h"
 
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 constexpr double kDuration_s = 4.0;
 
@@ -62,9 +55,9 @@ double Cost(const fb::Scenario& s) {
   fb::PreparedRun p = fb::Prepare(s);
   fb::RunOptions opt;
   opt.write = false;
-  const double t0 = ThreadCpuSeconds();
+  const double t0 = fb::ThreadCpuSeconds();
   const fb::RunResult r = fb::Simulate(p, opt);
-  const double cpu = ThreadCpuSeconds() - t0;
+  const double cpu = fb::ThreadCpuSeconds() - t0;
   benchmark::DoNotOptimize(r);
   return cpu / kDuration_s;
 }

@@ -122,25 +122,37 @@ TEST_F(TapeBeamTest, ClampedPlusEndSpringStiffness) {
               beam::ClampedSpring(EI, L, 0.3, 20.0), soft);
 }
 
-// A load anywhere on the suite's roller path (midspan to 0.15 m beyond), not only at the nodes
-// the table's cases fall on: the chain is stiffer or softer between its hinges.
-TEST_F(TapeBeamTest, StiffnessAlongTheRollerPath) {
-  const TapeParams p = PaperTape();
+// The relative stiffness errors of loads at n + 1 evenly spaced points of the suite's roller
+// path (midspan to 0.15 m beyond), clamped-clamped or clamped + end spring; the probes' MuJoCo
+// warnings go to *warnings. A rigid segment cannot bend under the load, so the stiffness varies
+// between hinges: the table's cases, all on nodes, do not see it.
+std::vector<double> PathErrors(const TapeParams& p, ProbeSupport support, int n,
+                               std::vector<std::string>* warnings) {
   const double EI = p.BendingStiffness_N_m2(), L = p.length_m, ks = p.support_stiffness_N_per_m;
-  double worst_cc = 0.0, worst_sp = 0.0;
-  for (int i = 0; i <= 12; ++i) {
-    const double a = L / 2 + 0.15 * i / 12.0;
-    const double k_cc = beam::ClampedClamped(EI, L, a), k_sp = beam::ClampedSpring(EI, L, a, ks);
-    const StaticProbeResult cc =
-        ProbeStaticStiffness(p, ProbeSupport::kClampedClamped, a, ForceFor(k_cc));
-    const StaticProbeResult sp =
-        ProbeStaticStiffness(p, ProbeSupport::kClampedSpring, a, ForceFor(k_sp));
-    EXPECT_TRUE(cc.warnings.empty() && sp.warnings.empty())
-        << Join(cc.warnings) << Join(sp.warnings);
-    const double e_cc = cc.stiffness_N_per_m / k_cc - 1.0, e_sp = sp.stiffness_N_per_m / k_sp - 1.0;
-    if (std::fabs(e_cc) > std::fabs(worst_cc)) worst_cc = e_cc;
-    if (std::fabs(e_sp) > std::fabs(worst_sp)) worst_sp = e_sp;
+  std::vector<double> errors;
+  for (int i = 0; i <= n; ++i) {
+    const double a = L / 2 + 0.15 * i / n;
+    const double k = support == ProbeSupport::kClampedSpring ? beam::ClampedSpring(EI, L, a, ks)
+                                                             : beam::ClampedClamped(EI, L, a);
+    const StaticProbeResult r = ProbeStaticStiffness(p, support, a, ForceFor(k));
+    warnings->insert(warnings->end(), r.warnings.begin(), r.warnings.end());
+    errors.push_back(r.stiffness_N_per_m / k - 1.0);
   }
+  return errors;
+}
+
+double LargestMagnitude(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end(),
+                           [](double x, double y) { return std::fabs(x) < std::fabs(y); });
+}
+
+TEST_F(TapeBeamTest, StiffnessAlongTheRollerPath) {
+  std::vector<std::string> warnings;
+  const double worst_cc =
+      LargestMagnitude(PathErrors(PaperTape(), ProbeSupport::kClampedClamped, 12, &warnings));
+  const double worst_sp =
+      LargestMagnitude(PathErrors(PaperTape(), ProbeSupport::kClampedSpring, 12, &warnings));
+  EXPECT_TRUE(warnings.empty()) << Join(warnings);
   std::printf(
       "[tape] roller path a = 0.25-0.40 m, worst: clamped %+.3f %%, clamp + spring %+.3f %%\n",
       100.0 * worst_cc, 100.0 * worst_sp);
@@ -417,23 +429,16 @@ TEST_F(TapeConvergence, DISABLED_Table) {
       warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       return err(r.stiffness_N_per_m, k);
     };
-    // The error range over loads every 5 mm on the roller's path (midspan to 0.15 m beyond):
-    // a rigid segment cannot bend under the load, so the stiffness ripples between hinges.
-    auto path_range = [&](ProbeSupport s, auto theory) {
-      double lo = 1e9, hi = -1e9;
-      for (int i = 0; i <= 30; ++i) {
-        const double a = L / 2 + 0.005 * i, e = stat(s, a, theory(a));
-        lo = std::min(lo, e);
-        hi = std::max(hi, e);
-      }
+    // The error range over loads every 5 mm on the roller's path.
+    auto path_range = [&](ProbeSupport s) {
+      const std::vector<double> e = PathErrors(p, s, 30, &warnings);
+      const auto [lo, hi] = std::minmax_element(e.begin(), e.end());
       char text[64];
-      std::snprintf(text, sizeof(text), "%+.2f … %+.2f %%", lo, hi);
+      std::snprintf(text, sizeof(text), "%+.2f … %+.2f %%", 100.0 * *lo, 100.0 * *hi);
       return std::string(text);
     };
-    const std::string path_cc = path_range(
-        ProbeSupport::kClampedClamped, [&](double a) { return beam::ClampedClamped(EI, L, a); });
-    const std::string path_sp = path_range(
-        ProbeSupport::kClampedSpring, [&](double a) { return beam::ClampedSpring(EI, L, a, ks); });
+    const std::string path_cc = path_range(ProbeSupport::kClampedClamped);
+    const std::string path_sp = path_range(ProbeSupport::kClampedSpring);
     const double e_tip = stat(ProbeSupport::kCantilever, L, beam::Cantilever(EI, L, L));
     const double e_cc =
         stat(ProbeSupport::kClampedClamped, L / 2, beam::ClampedClamped(EI, L, L / 2));

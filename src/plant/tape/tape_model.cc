@@ -88,10 +88,9 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
     w << Indent(depth) << "<body name=\"tape_endcap\" pos=\"" << V3(len, 0.0, 0.0) << "\">\n";
     w << Indent(depth + 1) << "<joint name=\"tape_endcap_hinge\" stiffness=\""
       << MjcfNumber(k_clamp) << "\" damping=\"" << MjcfNumber(beta * k_clamp) << "\"/>\n";
+    const double inertia = seg_mass * len * len / 12.0;
     w << Indent(depth + 1) << "<inertial pos=\"" << V3(0.5 * len, 0.0, 0.0) << "\" mass=\""
-      << MjcfNumber(seg_mass) << "\" diaginertia=\""
-      << V3(seg_mass * len * len / 12.0, seg_mass * len * len / 12.0, seg_mass * len * len / 12.0)
-      << "\"/>\n";
+      << MjcfNumber(seg_mass) << "\" diaginertia=\"" << V3(inertia, inertia, inertia) << "\"/>\n";
     w << Indent(depth) << "</body>\n";
   }
   for (int i = n - 1; i >= 0; --i) w << Indent(i) << "</body>\n";
