@@ -1,13 +1,15 @@
-// What the tape's discretisation costs (issue 11, item 2):
+// What the tape's discretisation and step cost (issue 11, item 2):
 //   build/bench/tape_bench [--benchmark_filter=clamped]
 // Each round simulates the paper's experiment run exp-<support>-dahi-exp (the arm on the tape,
-// 4 s: 2 s of contact, 2 s of tracking, the stage moving from 1 s) once per tape variant, in a
+// 4 s: 2 s of contact, 2 s of tracking, the stage moving from 1 s) once per variant, in a
 // rotating order, through Prepare and Simulate: what `forcebench run` does short of writing
 // files. The variants:
-//   uniform40   hinge_weights uniform, N = 40 (the Hencky chain, the reference)
-//   gregory40   the default: gregory, N = 40
-//   simpson24   simpson, N = 24, armature 6e-5 (the beam cases at a smaller N)
-//   simpson28   simpson, N = 28, armature 7e-5
+//   uniform40   hinge_weights uniform, N = 40, 0.5 ms step, contact 2 ms (the former model, the
+//               reference; its far clamp is today's)
+//   gregory40   gregory, N = 40, 0.5 ms, contact 3 ms (the shipped tape at the former step)
+//   shipped     gregory, N = 40, 1 ms, contact 3 ms: the paper-exp suite as shipped
+//   simpson24   simpson, N = 24, armature 6e-5, 0.5 ms, contact 3 ms (the beam cases at a
+//               smaller N; the tracking ripple grows, see the README)
 // Counters: <variant>_cpu_ms_per_sim_s, the median over the rounds of this thread's CPU time
 // per simulated second, and <variant>_over_uniform40_min / _median, the ratio of each round.
 // CPU time of the calling thread, so a busy machine disturbs the ratios little; for
@@ -30,11 +32,13 @@ struct Variant {
   const char* weights;
   int segments;
   double armature;
+  double timestep_s;
+  double contact_timeconst_s;
 };
-constexpr Variant kVariants[] = {{"uniform40", "uniform", 40, 1e-4},
-                                 {"gregory40", "gregory", 40, 1e-4},
-                                 {"simpson24", "simpson", 24, 6e-5},
-                                 {"simpson28", "simpson", 28, 7e-5}};
+constexpr Variant kVariants[] = {{"uniform40", "uniform", 40, 1e-4, 0.0005, 0.002},
+                                 {"gregory40", "gregory", 40, 1e-4, 0.0005, 0.003},
+                                 {"shipped", "gregory", 40, 1e-4, 0.001, 0.003},
+                                 {"simpson24", "simpson", 24, 6e-5, 0.0005, 0.003}};
 constexpr int kNumVariants = sizeof(kVariants) / sizeof(kVariants[0]);
 
 fb::Scenario Load(const std::string& support, const Variant& v) {
@@ -44,7 +48,9 @@ fb::Scenario Load(const std::string& support, const Variant& v) {
       fb::ParseOverride("/outputs/key_frames=false"),
       fb::ParseOverride(std::string("/workpiece/hinge_weights=") + v.weights),
       fb::ParseOverride("/workpiece/segments=" + std::to_string(v.segments)),
-      fb::ParseOverride("/workpiece/hinge_armature_kg_m2=" + std::to_string(v.armature))};
+      fb::ParseOverride("/workpiece/hinge_armature_kg_m2=" + std::to_string(v.armature)),
+      fb::ParseOverride("/physics/timestep_s=" + std::to_string(v.timestep_s)),
+      fb::ParseOverride("/workpiece/contact_timeconst_s=" + std::to_string(v.contact_timeconst_s))};
   if (support == "moving_elastic") o.push_back(fb::ParseOverride("/workpiece/stage_start_s=1"));
   const std::string file = std::string(FB_SOURCE_DIR) + "/scenarios/paper-exp/" + support + ".json";
   return fb::LoadScenarioFile(file, o, {"exp-*-dahi-exp"}).at(0);

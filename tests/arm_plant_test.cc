@@ -310,17 +310,7 @@ TEST_F(ArmPlantTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
     const std::string file = std::string("scenarios/arm-sim/") + surface + ".json";
     const auto coarse = test::RunAll(test::Load(file));
     const auto fine = test::RunAll(test::Load(file, {"/physics/timestep_s=0.00025"}));
-    for (const auto& [name, rc] : coarse) {
-      const RunResult& rf = fine.at(name);
-      const double oc = test::Metric(rc, "/force_true/contact/overshoot_pct");
-      const double of = test::Metric(rf, "/force_true/contact/overshoot_pct");
-      const double ec = test::Metric(rc, "/force_true/tracking/rmse_N");
-      const double ef = test::Metric(rf, "/force_true/tracking/rmse_N");
-      std::printf("%-26s overshoot %.3f -> %.3f %%, rmse %.5f -> %.5f N\n", name.c_str(), oc, of,
-                  ec, ef);
-      EXPECT_NEAR(of, oc, 0.5) << name;
-      EXPECT_NEAR(ef, ec, 0.02 * ec + 0.001) << name;
-    }
+    test::ExpectSameHeadlineMetrics(coarse, fine, 0.5, 0.02, 0.001);
   }
 }
 

@@ -200,15 +200,51 @@ TEST_F(ArmTapeTest, APathOffTheTapeIsALoadErrorNamingItsJsonPath) {
   }
 }
 
-TEST_F(ArmTapeTest, ContactTimeConstantBelowTwoTimestepsIsALoadError) {
+TEST_F(ArmTapeTest, ContactTimeConstantBelowThreeTimestepsIsALoadError) {
   try {
-    TapeScenario("clamped", {"/workpiece/contact_timeconst_s=0.0009"});
+    TapeScenario("clamped", {"/workpiece/contact_timeconst_s=0.0025"});  // at a 1 ms step
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("/workpiece/contact_timeconst_s: 0.0009 is below 2 * timestep_s = 0.001"),
+    EXPECT_NE(msg.find("/workpiece/contact_timeconst_s: 0.0025 is below 3 * timestep_s = 0.003 "
+                       "(at 2 timesteps the roller's contact chatters"),
               std::string::npos)
         << msg;
+  }
+}
+
+TEST_F(ArmTapeTest, FarClampTimeConstantIsCheckedOnlyWhereTheTapeIsClamped) {
+  const std::vector<std::string> sets = {"/physics/timestep_s=0.002",
+                                         "/workpiece/contact_timeconst_s=0.006"};
+  EXPECT_NO_THROW(TapeScenario("elastic", sets));  // clamp_timeconst_s 0.002 < 2 dt, unused
+  try {
+    TapeScenario("clamped", sets);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/workpiece/clamp_timeconst_s: 0.002 is below 2 * timestep_s = 0.004"),
+              std::string::npos)
+        << msg;
+  }
+}
+
+// SPEC §11 for the tape: the paper-exp suite's 1 ms step against 0.5 ms, over the contact phase
+// and 5 s of tracking, for the runs the step could move most (HI, AHI with the larger σ, DAHI).
+// Tolerances: overshoot within 0.5 percentage point (measured <= 0.05 on these runs, <= 0.2 on
+// the whole 50 s suite), tracking RMSE within 3 % + 0.0005 N (measured <= 1.0 %).
+TEST_F(ArmTapeTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
+  const std::vector<std::string> shorter = {"/task/duration_s=25"};
+  std::vector<std::string> finer = shorter;
+  finer.push_back("/physics/timestep_s=0.0005");
+  for (const char* support : {"clamped", "elastic"}) {
+    const std::string file = std::string("scenarios/paper-exp/") + support + ".json";
+    const std::vector<std::string> runs = {"*-hi", "*-ahi-0.03", "*-dahi-exp"};
+    const auto coarse = test::RunAll(test::Load(file, shorter, runs));
+    const auto fine = test::RunAll(test::Load(file, finer, runs));
+    ASSERT_EQ(coarse.size(), 3u);
+    for (const auto& [name, r] : coarse)
+      EXPECT_NE(r.model_xml.find("timestep=\"0.001\""), std::string::npos) << name;
+    test::ExpectSameHeadlineMetrics(coarse, fine, 0.5, 0.03, 0.0005);
   }
 }
 

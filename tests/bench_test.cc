@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -79,7 +80,8 @@ TEST(Bench, TheRawLoopReplaysTheHarnessRunExactly) {
     SCOPED_TRACE(s.name);
     const BenchRun b = BenchScenario(s, o);
     EXPECT_EQ(b.replay_max_abs_dqpos, 0.0);
-    EXPECT_EQ(b.steps, 150 * 8);  // 0.6 s / 4 ms ticks, 8 steps each
+    // 0.6 s / 4 ms ticks, 8 steps each at 0.5 ms (the plate), 4 at 1 ms (the tape)
+    EXPECT_EQ(b.steps, 150 * std::lround(s.period_s() / s.timestep_s()));
     EXPECT_DOUBLE_EQ(b.sim_s, 0.6);
     ASSERT_EQ(b.harness.size(), 2u);
     ASSERT_EQ(b.raw.size(), 2u);

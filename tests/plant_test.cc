@@ -58,17 +58,7 @@ TEST_F(SliderPlantTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
     const std::string file = std::string("scenarios/paper-sim/") + surface + ".json";
     const auto coarse = test::RunAll(test::Load(file));
     const auto fine = test::RunAll(test::Load(file, {"/physics/timestep_s=0.00025"}));
-    for (const auto& [name, rc] : coarse) {
-      const RunResult& rf = fine.at(name);
-      const double o1 = test::Metric(rc, "/force_true/contact/overshoot_pct");
-      const double o2 = test::Metric(rf, "/force_true/contact/overshoot_pct");
-      const double e1 = test::Metric(rc, "/force_true/tracking/rmse_N");
-      const double e2 = test::Metric(rf, "/force_true/tracking/rmse_N");
-      std::printf("%-28s overshoot %7.3f -> %7.3f %%   rmse %.5f -> %.5f N\n", name.c_str(), o1, o2,
-                  e1, e2);
-      EXPECT_NEAR(o1, o2, 1.0) << name;
-      EXPECT_NEAR(e1, e2, 0.03 * e1 + 0.001) << name;
-    }
+    test::ExpectSameHeadlineMetrics(coarse, fine, 1.0, 0.03, 0.001);
   }
 }
 

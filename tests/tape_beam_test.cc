@@ -216,15 +216,22 @@ TEST(TapeParams, HingeWeightsNeedASegmentCountThatSuitsThem) {
 }
 
 TEST_F(TapeBeamTest, CantileverFirstBendingFrequency) {
+  // At the default 0.5 ms step and at the paper-exp suite's 1 ms.
   TapeParams p = PaperTape();
   p.damping_ratio = 0.002;  // lightly damped free vibration
-  const FrequencyProbeResult r = ProbeCantileverFrequency(p, 6.0);
-  EXPECT_TRUE(r.warnings.empty()) << Join(r.warnings);
-  EXPECT_GE(r.crossings, 15);
-  ExpectNear("cantilever first bending frequency", r.frequency_Hz,
-             beam::CantileverFrequencyHz(p.BendingStiffness_N_m2(), p.MassPerLength_kg_per_m(),
-                                         p.length_m),
-             "Hz", kFrequencyTolerance);
+  for (double dt : {0.0005, 0.001}) {
+    ProbeOptions o;
+    o.timestep_s = dt;
+    const FrequencyProbeResult r = ProbeCantileverFrequency(p, 6.0, o);
+    EXPECT_TRUE(r.warnings.empty()) << Join(r.warnings);
+    EXPECT_GE(r.crossings, 15);
+    const std::string what =
+        "cantilever first bending frequency, dt " + std::to_string(1e3 * dt).substr(0, 3) + " ms";
+    ExpectNear(what.c_str(), r.frequency_Hz,
+               beam::CantileverFrequencyHz(p.BendingStiffness_N_m2(), p.MassPerLength_kg_per_m(),
+                                           p.length_m),
+               "Hz", kFrequencyTolerance);
+  }
 }
 
 TEST_F(TapeBeamTest, SelfWeightSag) {

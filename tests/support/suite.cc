@@ -36,6 +36,26 @@ double Metric(const RunResult& r, const std::string& pointer) {
   return j.get<double>();
 }
 
+void ExpectSameHeadlineMetrics(const std::map<std::string, RunResult>& coarse,
+                               const std::map<std::string, RunResult>& fine, double overshoot_pp,
+                               double rmse_rel, double rmse_abs_N) {
+  for (const auto& [name, rc] : coarse) {
+    const auto it = fine.find(name);
+    if (it == fine.end()) {
+      ADD_FAILURE() << name << " has no finer run";
+      continue;
+    }
+    const double oc = Metric(rc, "/force_true/contact/overshoot_pct");
+    const double of = Metric(it->second, "/force_true/contact/overshoot_pct");
+    const double ec = Metric(rc, "/force_true/tracking/rmse_N");
+    const double ef = Metric(it->second, "/force_true/tracking/rmse_N");
+    std::printf("%-28s overshoot %7.3f -> %7.3f %%   rmse %.5f -> %.5f N\n", name.c_str(), oc, of,
+                ec, ef);
+    EXPECT_NEAR(of, oc, overshoot_pp) << name;
+    EXPECT_NEAR(ef, ec, rmse_rel * ec + rmse_abs_N) << name;
+  }
+}
+
 int MujocoWarningCount(const RunResult& r) {
   const nlohmann::ordered_json::json_pointer p("/mujoco_warnings/count");
   return r.metrics.contains(p) ? r.metrics.at(p).get<int>() : 0;

@@ -73,11 +73,12 @@ int IntegratorFromName(const std::string& name) {
   throw std::logic_error("unknown integrator " + name);
 }
 
-std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s) {
-  if (timeconst_s >= 2.0 * timestep_s) return "";
-  return key + ": " + NumberText(timeconst_s) +
-         " is below 2 * timestep_s = " + NumberText(2.0 * timestep_s) +
-         " (MuJoCo would silently clamp it)";
+std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s,
+                              int steps, const std::string& why) {
+  const double floor_s = steps * timestep_s;
+  if (timeconst_s >= floor_s) return "";
+  return key + ": " + NumberText(timeconst_s) + " is below " + std::to_string(steps) +
+         " * timestep_s = " + NumberText(floor_s) + " (" + why + ")";
 }
 
 }  // namespace fb

@@ -24,7 +24,11 @@ std::string MujocoVersionText();
 // mjINT_EULER etc. from "Euler" | "RK4" | "implicit".
 int IntegratorFromName(const std::string& name);
 
-// "<ptr>: <value> is below 2 * timestep_s = <2 dt> (MuJoCo would silently clamp it)" or "".
-std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s);
+// "" when timeconst_s >= steps * timestep_s, else "<key>: <value> is below <steps> * timestep_s
+// = <steps dt> (<why>)". Two steps is MuJoCo's own floor, below which it silently clamps a
+// solref time constant; a model may need more.
+std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s,
+                              int steps = 2,
+                              const std::string& why = "MuJoCo would silently clamp it");
 
 }  // namespace fb

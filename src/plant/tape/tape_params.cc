@@ -95,8 +95,12 @@ const EnumChoice<StageProfile>& TapeParams::StageProfileChoice() {
 }
 
 std::string CheckTape(const TapeParams& p, const SectionContext& cx) {
-  std::string err = CheckTimeConstant("contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s);
-  if (err.empty()) err = CheckTimeConstant("clamp_timeconst_s", p.clamp_timeconst_s, cx.timestep_s);
+  std::string err = CheckTimeConstant(
+      "contact_timeconst_s", p.contact_timeconst_s, cx.timestep_s, kMinContactSteps,
+      "at 2 timesteps the roller's contact chatters on the light segments: the clamped HI "
+      "run's overshoot goes from 0.05 % to 100 % at 1 ms");
+  if (err.empty() && p.support == TapeSupport::kClamped)
+    err = CheckTimeConstant("clamp_timeconst_s", p.clamp_timeconst_s, cx.timestep_s);
   if (err.empty() && p.hinge_weights == HingeWeights::kGregory && p.segments < 7)
     err = "segments: " + std::to_string(p.segments) +
           " with hinge_weights = gregory; Gregory's four end corrections at each end need at "

@@ -34,6 +34,8 @@ struct TapeStageMotion {
 // Upper bound on segments: Debian's tinyxml2 refuses XML nested deeper than about 96 elements,
 // and the chain is one nested body per segment.
 constexpr int kMaxTapeSegments = 80;
+// The roller-tape contact's solref time constant must span this many physics steps.
+constexpr int kMinContactSteps = 3;
 
 struct TapeParams {
   // The strip (paper §V: 500 × 20 × 1 mm steel).
@@ -68,7 +70,7 @@ struct TapeParams {
   double top_z_m = 0.0;
 
   // Roller-tape contact.
-  double contact_timeconst_s = 0.002;
+  double contact_timeconst_s = 0.003;
   double contact_impedance = 0.99;
   double contact_friction = 0.3;
 
@@ -149,7 +151,8 @@ struct TapeParams {
     v(clamp_timeconst_s,
       Number("clamp_timeconst_s", 1e-5, 1.0,
              "MuJoCo solref time constant of the far clamp's two equalities (support = "
-             "clamped); >= 2 timestep_s. They hold the light tape end, so a slower one softens "
+             "clamped; unused otherwise); >= 2 timestep_s. They hold the light tape end, so a "
+             "slower one softens "
              "the clamp: against 0.001, 0.002 lowers the stiffness 0.1 m from the far clamp by "
              "0.02 %, 0.02 by 2.4 %"));
     v(clamp_x_m, Number("clamp_x_m", -10.0, 10.0,
@@ -158,7 +161,10 @@ struct TapeParams {
                       "world z of the tape's top surface at rest (straight, before gravity sag)"));
     v(contact_timeconst_s,
       Number("contact_timeconst_s", 1e-5, 1.0,
-             "MuJoCo solref time constant of the roller-tape contacts; >= 2 timestep_s"));
+             "MuJoCo solref time constant of the roller-tape contacts; >= 3 timestep_s (at 2 "
+             "the roller chatters on the light segments). At a 1 ms step, 2.5 to 5 ms give the "
+             "paper-exp suite's HI, AHI (0.03) and DAHI (recip) runs the same overshoots within "
+             "0.15 percentage points"));
     v(contact_impedance, Number("contact_impedance", 0.5, 0.9999,
                                 "MuJoCo solimp d of the roller-tape contacts (stiffer towards 1)"));
     v(contact_friction,
@@ -169,8 +175,9 @@ struct TapeParams {
   static const EnumChoice<HingeWeights>& HingeWeightsChoice();
 };
 
-// The tape's time constants are ones MuJoCo does not clamp (>= 2 timestep_s), and N suits the
-// hinge weights (gregory: N >= 7, simpson: N even).
+// The tape's time constants span enough steps (the contact's kMinContactSteps, the far clamp's
+// the 2 below which MuJoCo clamps it), and N suits the hinge weights (gregory: N >= 7,
+// simpson: N even).
 std::string CheckTape(const TapeParams& p, const SectionContext& cx);
 
 }  // namespace fb
