@@ -198,6 +198,18 @@ TEST(TapeParams, HingeWeightsAreAQuadratureRule) {
   EXPECT_NEAR(sum, 7.0, 1e-12);
 }
 
+TEST(TapeParams, TheContactTimeConstantSpansThreeSteps) {
+  TapeParams p;
+  SectionContext cx;
+  cx.timestep_s = 0.0004;
+  p.contact_timeconst_s = 0.0012;  // 3 × 0.0004 is 0.0012000000000000001 in doubles
+  EXPECT_EQ(CheckTape(p, cx), "");
+  p.contact_timeconst_s = 0.00119;
+  const std::string err = CheckTape(p, cx);
+  EXPECT_EQ(err.rfind("contact_timeconst_s: 0.00119 is below 3 * timestep_s = 0.0012 (", 0), 0u)
+      << err;
+}
+
 TEST(TapeParams, HingeWeightsNeedASegmentCountThatSuitsThem) {
   TapeParams p;
   SectionContext cx;

@@ -76,7 +76,7 @@ int IntegratorFromName(const std::string& name) {
 std::string CheckTimeConstant(const std::string& key, double timeconst_s, double timestep_s,
                               int steps, const std::string& why) {
   const double floor_s = steps * timestep_s;
-  if (timeconst_s >= floor_s) return "";
+  if (timeconst_s >= floor_s * (1.0 - 1e-12)) return "";  // 3 × 0.0004 is 0.0012000000000000001
   return key + ": " + NumberText(timeconst_s) + " is below " + std::to_string(steps) +
          " * timestep_s = " + NumberText(floor_s) + " (" + why + ")";
 }

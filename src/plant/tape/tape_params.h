@@ -152,9 +152,8 @@ struct TapeParams {
       Number("clamp_timeconst_s", 1e-5, 1.0,
              "MuJoCo solref time constant of the far clamp's two equalities (support = "
              "clamped; unused otherwise); >= 2 timestep_s. They hold the light tape end, so a "
-             "slower one softens "
-             "the clamp: against 0.001, 0.002 lowers the stiffness 0.1 m from the far clamp by "
-             "0.02 %, 0.02 by 2.4 %"));
+             "slower one softens the clamp: against 0.001, 0.002 lowers the stiffness 0.1 m from "
+             "the far clamp by 0.02 %, 0.02 by 2.4 %"));
     v(clamp_x_m, Number("clamp_x_m", -10.0, 10.0,
                         "world x of the clamped (near) end; the tape extends along +x"));
     v(top_z_m, Number("top_z_m", -10.0, 10.0,
