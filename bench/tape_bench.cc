@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/bench.h"
 #include "runner/run.h"
 #include "runner/schema.h"
 
@@ -68,12 +69,6 @@ double Cost(const fb::Scenario& s) {
   return cpu / kDuration_s;
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void BM_TapeModelCost(benchmark::State& state, const std::string& support) {
   std::vector<fb::Scenario> scenarios;
   for (const Variant& v : kVariants) scenarios.push_back(Load(support, v));
@@ -88,12 +83,12 @@ void BM_TapeModelCost(benchmark::State& state, const std::string& support) {
   }
   for (int i = 0; i < kNumVariants; ++i) {
     const std::string name = kVariants[i].name;
-    state.counters[name + "_cpu_ms_per_sim_s"] = 1e3 * Median(cost[i]);
+    state.counters[name + "_cpu_ms_per_sim_s"] = 1e3 * fb::Median(cost[i]);
     if (i == 0) continue;
     std::vector<double> ratio;
     for (size_t r = 0; r < cost[i].size(); ++r) ratio.push_back(cost[i][r] / cost[0][r]);
     state.counters[name + "_over_uniform40_min"] = *std::min_element(ratio.begin(), ratio.end());
-    state.counters[name + "_over_uniform40_median"] = Median(ratio);
+    state.counters[name + "_over_uniform40_median"] = fb::Median(ratio);
   }
 }
 

@@ -20,7 +20,6 @@
 #include "runner/run.h"
 
 namespace fb {
-namespace {
 
 double Median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -28,6 +27,8 @@ double Median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+namespace {
 
 std::vector<double> Cpu(const std::vector<LoopTime>& t) {
   std::vector<double> v;

@@ -18,6 +18,9 @@
 
 namespace fb {
 
+// The median of v (the mean of the two middle values when v has an even size); NaN when empty.
+double Median(std::vector<double> v);
+
 struct BenchOptions {
   int rounds = 5;  // timed rounds, each one harness loop and one raw loop
 };
