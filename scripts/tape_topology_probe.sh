@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A measurement for the tape's cost (README "Not done: half the cost at the same accuracy"), not
-# part of forcebench: the clamped-clamped tape in four kinematic trees, with a capsule pressing
+# A measurement for the tape's cost (README "The tape's cost", under Performance), not part of
+# forcebench: the clamped-clamped tape in four kinematic trees, with a capsule pressing
 # 3 N at midspan (gravity off), simulated by plain MuJoCo.
 #   chain:  one chain from the near clamp's hinge to a far end cap welded to the world on an
 #           axial slide (the far clamp before README "The tape's cost");

@@ -57,10 +57,14 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   std::ostringstream w;
   w << "    <!-- steel tape: " << n << " segments of " << MjcfNumber(len)
     << " m, EI = " << MjcfNumber(p.BendingStiffness_N_m2()) << " N*m^2 -->\n";
-  w << "    <geom name=\"tape_clamp_near\" class=\"tape\" type=\"box\" material=\"tape_clamp\" "
-       "pos=\""
-    << V3(p.clamp_x_m - 0.015, 0.0, z_axis) << "\" size=\""
-    << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
+  // A clamp's jaw: a static box 30 mm long around the tape, centred at x_centre.
+  const auto jaw = [&](const char* name, double x_centre) {
+    w << "    <geom name=\"" << name
+      << "\" class=\"tape\" type=\"box\" material=\"tape_clamp\" pos=\""
+      << V3(x_centre, 0.0, z_axis) << "\" size=\""
+      << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
+  };
+  jaw("tape_clamp_near", p.clamp_x_m - 0.015);
   for (int i = 0; i < n; ++i) {
     const int depth = i;
     const std::string id = std::to_string(i);
@@ -95,10 +99,7 @@ MjcfFragment BuildTapeFragment(const TapeParams& p, const std::vector<std::strin
   }
   for (int i = n - 1; i >= 0; --i) w << Indent(i) << "</body>\n";
   if (clamped) {
-    w << "    <geom name=\"tape_clamp_far\" class=\"tape\" type=\"box\" material=\"tape_clamp\" "
-         "pos=\""
-      << V3(x_far + 0.015, 0.0, z_axis) << "\" size=\""
-      << V3(0.015, 0.6 * p.width_m + 0.005, 0.5 * p.thickness_m + 0.006) << "\"/>\n";
+    jaw("tape_clamp_far", x_far + 0.015);
     w << "    <site name=\"tape_far_clamp_anchor\" class=\"tape\" pos=\""
       << V3(x_far, 0.0, z_axis - kClampAnchorDepth_m) << "\"/>\n";
   }
