@@ -44,6 +44,9 @@ target_compile_definitions(plugin_load_test
                            PRIVATE FB_EXAMPLE_PLUGIN="$<TARGET_FILE:fb_example_plugin>")
 add_dependencies(plugin_load_test fb_example_plugin)
 
+# The contract's no-allocation check counts with the program's own counting operator new.
+target_sources(controller_contract_test PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/alloc_count.cc)
+
 # The fuzz corpus replays through the same entry function as the libFuzzer target.
 # The bad-input suite can write its inputs as fuzz seeds (FORCEBENCH_FUZZ_SEEDS=dir).
 target_sources(fuzz_corpus_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)

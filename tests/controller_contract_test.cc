@@ -3,14 +3,12 @@
 // flagged status, the sign convention, and Update() allocates nothing (control/contract.h).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <thread>
 #include <tuple>
 #include <vector>
 
+#include "cli/alloc_count.h"
 #include "control/contract.h"
 #include "control/registry.h"
 #include "core/config.h"
@@ -18,47 +16,14 @@
 #include "runner/schema.h"
 #include "scenario/preset_file.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counting global allocator for the no-allocation check. GCC cannot see that the replaced
-// operator new below is malloc-based, hence the pragma.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-// The nothrow forms too (std::stable_sort's buffer uses them): every form the deletes below
-// free must come from malloc.
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n ? n : 1);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-
 namespace fb {
 namespace {
 
 constexpr double kT = 0.004;
 
 // The checks live in the library (control/contract.h), shared with `forcebench
-// check-controller`; here each runs as its own test, with this binary's allocation counter.
+// check-controller`; here each runs as its own test, counting with the program's own counter
+// (cli/alloc_count.cc, compiled into this binary too).
 class Contract : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(Contract, Holds) {
@@ -67,7 +32,7 @@ TEST_P(Contract, Holds) {
   ASSERT_NE(e, nullptr);
   ContractOptions opt;
   opt.period_s = kT;
-  opt.allocations = [] { return g_allocations.load(); };
+  opt.allocations = ThreadAllocations;
   const ContractResult r = RunContractCheck(*e, check, opt);
   EXPECT_TRUE(r.passed) << controller << " " << check << ": " << r.detail;
   EXPECT_FALSE(r.skipped) << r.detail;
@@ -129,7 +94,7 @@ ControllerEntry BrokenRow(int flaw) {
 
 TEST(ContractChecks, CatchEachBrokenRule) {
   ContractOptions opt;
-  opt.allocations = [] { return g_allocations.load(); };
+  opt.allocations = ThreadAllocations;
   const std::vector<std::pair<int, std::string>> cases = {
       {0, "non_finite_input_holds"},   {1, "reset_is_idempotent"},
       {2, "finite_in_finite_out"},     {3, "too_little_force_presses_down"},

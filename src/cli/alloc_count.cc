@@ -1,5 +1,6 @@
-// forcebench counts the heap allocations of each thread, for `check-controller`'s
-// update_allocates_nothing (a plugin's operator new resolves to this program's).
+// forcebench (and controller_contract_test) count the heap allocations of each thread, for
+// `check-controller`'s update_allocates_nothing (a plugin's operator new resolves to this
+// program's).
 #include "cli/alloc_count.h"
 
 #include <cstdlib>

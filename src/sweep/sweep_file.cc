@@ -1,27 +1,24 @@
 #include "sweep/sweep_file.h"
 
-#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "core/errors.h"
 #include "scenario/json_strict.h"
+#include "scenario/key_table.h"
 
 namespace fb {
 namespace {
 
 using json = nlohmann::json;
 
-// One row per key a sweep file may hold: the loader rejects every other key and the
-// reference is printed from these rows, so the two cannot drift apart.
-struct KeyDoc {
-  const char* section;  // "" top level, "base[]", "axes[]", "range", "sample", ...
-  const char* key;
-  const char* type;
-  const char* def;  // "" = required
-  const char* meaning;
-};
+// Bounds of the file's whole numbers: counts fit an int, seeds a long long.
+constexpr long long kMaxCount = std::numeric_limits<int>::max();
+constexpr long long kMaxSeed = std::numeric_limits<long long>::max();
+constexpr std::size_t kMaxNameLength = 100;
 
+// Every key a sweep file may hold (scenario/key_table.h).
 const std::vector<KeyDoc>& Keys() {
   static const std::vector<KeyDoc> keys = {
       {"", "schema_version", "integer", "", "must be 1"},
@@ -87,87 +84,10 @@ const std::vector<KeyDoc>& Keys() {
   return keys;
 }
 
-struct Ctx {
-  std::string source;
-  [[noreturn]] void Fail(const std::string& ptr, const std::string& msg) const {
-    throw InputErrorAt(source, ptr, msg);
-  }
-};
-
-std::string DefText(const KeyDoc& k) {
-  if (k.def[0] == '\0') return "required";
-  if (std::string(k.def) == "—") return "—";
-  return std::string("`") + k.def + "`";
-}
-
-void CheckKeys(const Ctx& cx, const json& obj, const char* section, const std::string& ptr) {
-  if (!obj.is_object()) cx.Fail(ptr.empty() ? "/" : ptr, "expected an object");
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    bool known = false;
-    std::string allowed;
-    for (const KeyDoc& k : Keys()) {
-      if (std::string(k.section) != section) continue;
-      allowed += (allowed.empty() ? "" : ", ") + std::string(k.key);
-      if (it.key() == k.key) known = true;
-    }
-    if (!known)
-      cx.Fail(ptr + "/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
-  }
-  for (const KeyDoc& k : Keys())
-    if (std::string(k.section) == section && k.def[0] == '\0' && !obj.contains(k.key))
-      cx.Fail(ptr + "/" + k.key, "required key is missing");
-}
-
-double Number(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_number()) cx.Fail(ptr, "expected a number, got " + j.dump());
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) cx.Fail(ptr, "expected a finite number");
-  return v;
-}
-
-long long Integer(const Ctx& cx, const json& j, const std::string& ptr, long long min) {
-  if (!j.is_number_integer())
-    cx.Fail(ptr, "expected a whole number >= " + std::to_string(min) + ", got " + j.dump());
-  const long long v = j.get<long long>();
-  if (v < min)
-    cx.Fail(ptr,
-            "expected a whole number >= " + std::to_string(min) + ", got " + std::to_string(v));
-  return v;
-}
-
-std::string String(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + j.dump());
-  return j.get<std::string>();
-}
-
-std::string Pointer(const Ctx& cx, const json& j, const std::string& ptr) {
-  const std::string p = String(cx, j, ptr);
-  if (p.empty() || p[0] != '/') cx.Fail(ptr, "\"" + p + "\" is not a JSON pointer (/a/b)");
-  try {
-    (void)json::json_pointer(p);
-  } catch (const json::exception&) {
-    cx.Fail(ptr, "\"" + p + "\" is not a valid JSON pointer");
-  }
-  return p;
-}
-
-bool NameOk(const std::string& n) {
-  if (n.empty()) return false;
-  for (char c : n)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'))
-      return false;
-  return true;
-}
-
-const json& List(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_array()) cx.Fail(ptr, "expected a list, got " + j.dump());
-  return j;
-}
-
-void LoadSample(const Ctx& cx, const json& s, const std::string& ptr, Axis& a) {
-  CheckKeys(cx, s, "sample", ptr);
+void LoadSample(const KeyTableReader& cx, const json& s, const std::string& ptr, Axis& a) {
+  cx.CheckKeys(s, "sample", ptr);
   if (!s.contains("dist")) cx.Fail(ptr + "/dist", "required key is missing");
-  const std::string d = String(cx, s["dist"], ptr + "/dist");
+  const std::string d = cx.String(s["dist"], ptr + "/dist");
   auto need = [&](const char* k) -> const json& {
     if (!s.contains(k)) cx.Fail(ptr + "/" + k, std::string("required for dist \"") + d + "\"");
     return s[k];
@@ -178,68 +98,66 @@ void LoadSample(const Ctx& cx, const json& s, const std::string& ptr, Axis& a) {
   };
   if (d == "uniform" || d == "log_uniform") {
     a.dist = d == "uniform" ? Distribution::kUniform : Distribution::kLogUniform;
-    a.low = Number(cx, need("low"), ptr + "/low");
-    a.high = Number(cx, need("high"), ptr + "/high");
+    a.low = cx.Number(need("low"), ptr + "/low");
+    a.high = cx.Number(need("high"), ptr + "/high");
     forbid({"mean", "std", "clip", "values"});
     if (!(a.low < a.high)) cx.Fail(ptr + "/high", "must be greater than low");
     if (d == "log_uniform" && a.low <= 0) cx.Fail(ptr + "/low", "must be > 0 for log_uniform");
   } else if (d == "normal") {
     a.dist = Distribution::kNormal;
-    a.mean = Number(cx, need("mean"), ptr + "/mean");
-    a.std = Number(cx, need("std"), ptr + "/std");
+    a.mean = cx.Number(need("mean"), ptr + "/mean");
+    a.std = cx.Number(need("std"), ptr + "/std");
     forbid({"low", "high", "values"});
     if (a.std < 0) cx.Fail(ptr + "/std", "must be >= 0");
     if (s.contains("clip")) {
-      const json& c = List(cx, s["clip"], ptr + "/clip");
+      const json& c = cx.List(s["clip"], ptr + "/clip");
       if (c.size() != 2) cx.Fail(ptr + "/clip", "expected [low, high]");
       a.clip = true;
-      a.clip_low = Number(cx, c[0], ptr + "/clip/0");
-      a.clip_high = Number(cx, c[1], ptr + "/clip/1");
+      a.clip_low = cx.Number(c[0], ptr + "/clip/0");
+      a.clip_high = cx.Number(c[1], ptr + "/clip/1");
       if (!(a.clip_low <= a.clip_high)) cx.Fail(ptr + "/clip", "low must not exceed high");
     }
   } else if (d == "choice") {
     a.dist = Distribution::kChoice;
     forbid({"low", "high", "mean", "std", "clip"});
-    const json& v = List(cx, need("values"), ptr + "/values");
+    const json& v = cx.List(need("values"), ptr + "/values");
     if (v.empty()) cx.Fail(ptr + "/values", "needs at least one value");
     a.values.assign(v.begin(), v.end());
   } else {
     cx.Fail(ptr + "/dist", "\"" + d + "\" is not one of: uniform, log_uniform, normal, choice");
   }
-  if (s.contains("seed")) a.seed = Integer(cx, s["seed"], ptr + "/seed", 0);
-  if (s.contains("count")) a.count = Integer(cx, s["count"], ptr + "/count", 1);
+  if (s.contains("seed")) a.seed = cx.Integer(s["seed"], ptr + "/seed", 0, kMaxSeed);
+  if (s.contains("count")) a.count = cx.Integer(s["count"], ptr + "/count", 1, kMaxCount);
 }
 
-Axis LoadAxis(const Ctx& cx, const json& j, const std::string& ptr) {
-  CheckKeys(cx, j, "axes[]", ptr);
+Axis LoadAxis(const KeyTableReader& cx, const json& j, const std::string& ptr) {
+  cx.CheckKeys(j, "axes[]", ptr);
   Axis a;
   if (!j.contains("pointer")) cx.Fail(ptr + "/pointer", "required key is missing");
-  a.pointer = Pointer(cx, j["pointer"], ptr + "/pointer");
-  a.name = j.contains("name") ? String(cx, j["name"], ptr + "/name")
+  a.pointer = cx.Pointer(j["pointer"], ptr + "/pointer");
+  a.name = j.contains("name") ? cx.String(j["name"], ptr + "/name")
                               : a.pointer.substr(a.pointer.rfind('/') + 1);
-  if (!NameOk(a.name))
-    cx.Fail(ptr + "/name", "\"" + a.name + "\" must be letters, digits, '.', '_' or '-'");
+  if (!IsPlainName(a.name, kMaxNameLength))
+    cx.Fail(ptr + "/name", "\"" + a.name + "\" must be 1-100 letters, digits, '.', '_' or '-'");
   if (j.contains("integer")) {
-    if (!j["integer"].is_boolean()) cx.Fail(ptr + "/integer", "expected true or false");
-    a.integer = j["integer"].get<bool>();
+    a.integer = cx.Bool(j["integer"], ptr + "/integer");
   }
   const int kinds = j.contains("values") + j.contains("range") + j.contains("sample");
   if (kinds != 1) cx.Fail(ptr, "needs exactly one of values, range, sample");
   if (j.contains("values")) {
     a.kind = AxisKind::kValues;
-    const json& v = List(cx, j["values"], ptr + "/values");
+    const json& v = cx.List(j["values"], ptr + "/values");
     if (v.empty()) cx.Fail(ptr + "/values", "needs at least one value");
     a.values.assign(v.begin(), v.end());
   } else if (j.contains("range")) {
     a.kind = AxisKind::kRange;
     const json& r = j["range"];
     const std::string rp = ptr + "/range";
-    CheckKeys(cx, r, "range", rp);
-    a.from = Number(cx, r["from"], rp + "/from");
-    a.to = Number(cx, r["to"], rp + "/to");
-    a.steps = Integer(cx, r["steps"], rp + "/steps", 1);
-    const std::string scale =
-        r.contains("scale") ? String(cx, r["scale"], rp + "/scale") : "linear";
+    cx.CheckKeys(r, "range", rp);
+    a.from = cx.Number(r["from"], rp + "/from");
+    a.to = cx.Number(r["to"], rp + "/to");
+    a.steps = cx.Integer(r["steps"], rp + "/steps", 1, kMaxCount);
+    const std::string scale = r.contains("scale") ? cx.String(r["scale"], rp + "/scale") : "linear";
     if (scale != "linear" && scale != "log")
       cx.Fail(rp + "/scale", "\"" + scale + "\" is not one of: linear, log");
     a.log = scale == "log";
@@ -255,29 +173,29 @@ Axis LoadAxis(const Ctx& cx, const json& j, const std::string& ptr) {
 
 SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
   namespace fs = std::filesystem;
-  const Ctx cx{source};
-  CheckKeys(cx, doc, "", "");
+  const KeyTableReader cx(source, Keys());
+  cx.CheckKeys(doc, "", "");
   SweepSpec s;
   s.source = source;
   s.doc = nlohmann::ordered_json::parse(doc.dump());
-  if (Integer(cx, doc["schema_version"], "/schema_version", 0) != kSweepSchemaVersion)
+  if (cx.Integer(doc["schema_version"], "/schema_version", 0, 1000) != kSweepSchemaVersion)
     cx.Fail("/schema_version", "expected 1, got " + doc["schema_version"].dump());
-  s.name = String(cx, doc["name"], "/name");
-  if (!NameOk(s.name))
-    cx.Fail("/name", "\"" + s.name + "\" must be letters, digits, '.', '_' or '-'");
-  if (doc.contains("description")) s.description = String(cx, doc["description"], "/description");
+  s.name = cx.String(doc["name"], "/name");
+  if (!IsPlainName(s.name, kMaxNameLength))
+    cx.Fail("/name", "\"" + s.name + "\" must be 1-100 letters, digits, '.', '_' or '-'");
+  if (doc.contains("description")) s.description = cx.String(doc["description"], "/description");
 
-  const json& bases = List(cx, doc["base"], "/base");
+  const json& bases = cx.List(doc["base"], "/base");
   if (bases.empty()) cx.Fail("/base", "needs at least one base scenario");
   const fs::path dir = fs::path(source).parent_path();
   for (size_t i = 0; i < bases.size(); ++i) {
     const std::string bp = "/base/" + std::to_string(i);
-    CheckKeys(cx, bases[i], "base[]", bp);
+    cx.CheckKeys(bases[i], "base[]", bp);
     SweepBase b;
     if (bases[i].contains("file") == bases[i].contains("scenario"))
       cx.Fail(bp, "needs exactly one of file, scenario");
     if (bases[i].contains("file")) {
-      const fs::path f = String(cx, bases[i]["file"], bp + "/file");
+      const fs::path f = cx.String(bases[i]["file"], bp + "/file");
       b.file = (f.is_absolute() ? f : dir / f).lexically_normal().string();
       if (!fs::is_regular_file(b.file)) cx.Fail(bp + "/file", "no such file: " + b.file);
     } else {
@@ -285,20 +203,20 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
       b.inline_scenario = bases[i]["scenario"];
     }
     if (bases[i].contains("only"))
-      for (const json& p : List(cx, bases[i]["only"], bp + "/only"))
-        b.only.push_back(String(cx, p, bp + "/only"));
+      for (const json& p : cx.List(bases[i]["only"], bp + "/only"))
+        b.only.push_back(cx.String(p, bp + "/only"));
     s.bases.push_back(std::move(b));
   }
   if (doc.contains("set")) {
     if (!doc["set"].is_object()) cx.Fail("/set", "expected an object of pointer: value");
     for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
       const std::string p = "/set/" + PointerToken(it.key());
-      s.set.push_back({Pointer(cx, json(it.key()), p), it.value()});
+      s.set.push_back({cx.Pointer(json(it.key()), p), it.value()});
     }
   }
   std::set<std::string> axis_names;
   if (doc.contains("axes")) {
-    const json& axes = List(cx, doc["axes"], "/axes");
+    const json& axes = cx.List(doc["axes"], "/axes");
     for (size_t i = 0; i < axes.size(); ++i) {
       Axis a = LoadAxis(cx, axes[i], "/axes/" + std::to_string(i));
       if (!axis_names.insert(a.name).second)
@@ -307,7 +225,7 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
     }
   }
   const std::string combine =
-      doc.contains("combine") ? String(cx, doc["combine"], "/combine") : "grid";
+      doc.contains("combine") ? cx.String(doc["combine"], "/combine") : "grid";
   if (combine == "grid") {
     s.combine = Combine::kGrid;
   } else if (combine == "zip") {
@@ -319,7 +237,7 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
   }
   if (s.combine == Combine::kRandom) {
     if (!doc.contains("samples")) cx.Fail("/samples", "required when combine is \"random\"");
-    s.samples = Integer(cx, doc["samples"], "/samples", 1);
+    s.samples = cx.Integer(doc["samples"], "/samples", 1, kMaxCount);
   } else if (doc.contains("samples")) {
     cx.Fail("/samples", "only used when combine is \"random\"");
   }
@@ -332,34 +250,35 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
     if (s.combine != Combine::kRandom && a.count == 0)
       cx.Fail(ap + "/count", "required in grid and zip mode");
   }
-  if (doc.contains("replicates")) s.replicates = Integer(cx, doc["replicates"], "/replicates", 1);
+  if (doc.contains("replicates"))
+    s.replicates = cx.Integer(doc["replicates"], "/replicates", 1, kMaxCount);
 
   std::set<std::string> metric_names;
   if (doc.contains("metrics")) {
-    const json& ms = List(cx, doc["metrics"], "/metrics");
+    const json& ms = cx.List(doc["metrics"], "/metrics");
     for (size_t i = 0; i < ms.size(); ++i) {
       const std::string mp = "/metrics/" + std::to_string(i);
-      CheckKeys(cx, ms[i], "metrics[]", mp);
-      SweepMetric m{String(cx, ms[i]["name"], mp + "/name"),
-                    Pointer(cx, ms[i]["pointer"], mp + "/pointer")};
-      if (!NameOk(m.name))
-        cx.Fail(mp + "/name", "\"" + m.name + "\" must be letters, digits, '.', '_' or '-'");
+      cx.CheckKeys(ms[i], "metrics[]", mp);
+      SweepMetric m{cx.String(ms[i]["name"], mp + "/name"),
+                    cx.Pointer(ms[i]["pointer"], mp + "/pointer")};
+      if (!IsPlainName(m.name, kMaxNameLength))
+        cx.Fail(mp + "/name", "\"" + m.name + "\" must be 1-100 letters, digits, '.', '_' or '-'");
       if (!metric_names.insert(m.name).second || axis_names.count(m.name))
         cx.Fail(mp + "/name", "column name \"" + m.name + "\" repeats");
       s.metrics.push_back(std::move(m));
     }
   }
   if (doc.contains("objectives")) {
-    const json& os = List(cx, doc["objectives"], "/objectives");
+    const json& os = cx.List(doc["objectives"], "/objectives");
     for (size_t i = 0; i < os.size(); ++i) {
       const std::string op = "/objectives/" + std::to_string(i);
-      CheckKeys(cx, os[i], "objectives[]", op);
+      cx.CheckKeys(os[i], "objectives[]", op);
       Objective o;
-      o.metric = String(cx, os[i]["metric"], op + "/metric");
+      o.metric = cx.String(os[i]["metric"], op + "/metric");
       if (!metric_names.count(o.metric))
         cx.Fail(op + "/metric", "\"" + o.metric + "\" is not a name in /metrics");
       const std::string goal =
-          os[i].contains("goal") ? String(cx, os[i]["goal"], op + "/goal") : "min";
+          os[i].contains("goal") ? cx.String(os[i]["goal"], op + "/goal") : "min";
       if (goal != "min" && goal != "max")
         cx.Fail(op + "/goal", "\"" + goal + "\" is not one of: min, max");
       o.minimise = goal == "min";
@@ -369,26 +288,26 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
   s.stability.stable_values = {"settled"};
   if (doc.contains("stability")) {
     const json& st = doc["stability"];
-    CheckKeys(cx, st, "stability", "/stability");
+    cx.CheckKeys(st, "stability", "/stability");
     if (st.contains("pointer")) {
-      s.stability.pointer = Pointer(cx, st["pointer"], "/stability/pointer");
+      s.stability.pointer = cx.Pointer(st["pointer"], "/stability/pointer");
       if (st.contains("max_abs_err_N") || st.contains("max_contact_losses"))
         cx.Fail("/stability/pointer", "use either pointer or the built-in criterion's keys");
       if (st.contains("stable_values")) {
         s.stability.stable_values.clear();
-        for (const json& v : List(cx, st["stable_values"], "/stability/stable_values"))
-          s.stability.stable_values.push_back(String(cx, v, "/stability/stable_values"));
+        for (const json& v : cx.List(st["stable_values"], "/stability/stable_values"))
+          s.stability.stable_values.push_back(cx.String(v, "/stability/stable_values"));
       }
     } else {
       if (st.contains("stable_values"))
         cx.Fail("/stability/stable_values", "only used with /stability/pointer");
       if (st.contains("max_abs_err_N")) {
-        s.stability.max_abs_err_N = Number(cx, st["max_abs_err_N"], "/stability/max_abs_err_N");
+        s.stability.max_abs_err_N = cx.Number(st["max_abs_err_N"], "/stability/max_abs_err_N");
         if (s.stability.max_abs_err_N <= 0) cx.Fail("/stability/max_abs_err_N", "must be > 0");
       }
       if (st.contains("max_contact_losses"))
         s.stability.max_contact_losses =
-            Integer(cx, st["max_contact_losses"], "/stability/max_contact_losses", 0);
+            cx.Integer(st["max_contact_losses"], "/stability/max_contact_losses", 0, kMaxCount);
     }
   }
   return s;
@@ -407,22 +326,15 @@ void PrintSweepReference(std::FILE* out) {
                "missing required key is an error naming its JSON pointer. Whether every point "
                "fits its scenario key is checked when the sweep expands, before anything "
                "runs.\n\n");
-  const char* titles[][2] = {{"", "Top level"},
-                             {"base[]", "`/base/N`"},
-                             {"axes[]", "`/axes/N`"},
-                             {"range", "`/axes/N/range`"},
-                             {"sample", "`/axes/N/sample`"},
-                             {"metrics[]", "`/metrics/N`"},
-                             {"objectives[]", "`/objectives/N`"},
-                             {"stability", "`/stability`"}};
-  for (const auto& t : titles) {
-    std::fprintf(out, "## %s\n\n| key | type | default | meaning |\n|---|---|---|---|\n", t[1]);
-    for (const KeyDoc& k : Keys())
-      if (std::string(k.section) == t[0])
-        std::fprintf(out, "| `%s` | %s | %s | %s |\n", k.key, k.type, DefText(k).c_str(),
-                     k.meaning);
-    std::fprintf(out, "\n");
-  }
+  PrintKeyTables(out, Keys(),
+                 {{"", "Top level"},
+                  {"base[]", "`/base/N`"},
+                  {"axes[]", "`/axes/N`"},
+                  {"range", "`/axes/N/range`"},
+                  {"sample", "`/axes/N/sample`"},
+                  {"metrics[]", "`/metrics/N`"},
+                  {"objectives[]", "`/objectives/N`"},
+                  {"stability", "`/stability`"}});
 }
 
 }  // namespace fb

@@ -1,27 +1,18 @@
 #include "tune/tune_file.h"
 
-#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "core/errors.h"
 #include "scenario/json_strict.h"
+#include "scenario/key_table.h"
 
 namespace fb {
 namespace {
 
 using json = nlohmann::json;
 
-// One row per key a tune file may hold: the loader rejects every other key and the reference
-// is printed from these rows.
-struct KeyDoc {
-  const char* section;
-  const char* key;
-  const char* type;
-  const char* def;  // "" = required
-  const char* meaning;
-};
-
+// Every key a tune file may hold (scenario/key_table.h).
 const std::vector<KeyDoc>& Keys() {
   static const std::vector<KeyDoc> keys = {
       {"", "schema_version", "integer", "", "must be 1"},
@@ -83,110 +74,21 @@ const std::vector<KeyDoc>& Keys() {
   return keys;
 }
 
-struct Ctx {
-  std::string source;
-  [[noreturn]] void Fail(const std::string& ptr, const std::string& msg) const {
-    throw InputErrorAt(source, ptr, msg);
-  }
-};
-
-void CheckKeys(const Ctx& cx, const json& obj, const char* section, const std::string& ptr) {
-  if (!obj.is_object()) cx.Fail(ptr.empty() ? "/" : ptr, "expected an object, got " + obj.dump());
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    bool known = false;
-    std::string allowed;
-    for (const KeyDoc& k : Keys()) {
-      if (std::string(k.section) != section) continue;
-      allowed += (allowed.empty() ? "" : ", ") + std::string(k.key);
-      if (it.key() == k.key) known = true;
-    }
-    if (!known)
-      cx.Fail(ptr + "/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
-  }
-  for (const KeyDoc& k : Keys())
-    if (std::string(k.section) == section && k.def[0] == '\0' && !obj.contains(k.key))
-      cx.Fail(ptr + "/" + k.key, "required key is missing");
-}
-
-double Number(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_number()) cx.Fail(ptr, "expected a number, got " + j.dump());
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) cx.Fail(ptr, "expected a finite number");
-  return v;
-}
-
-long long Integer(const Ctx& cx, const json& j, const std::string& ptr, long long min,
-                  long long max) {
-  const std::string range =
-      "a whole number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-  if (!j.is_number_integer()) cx.Fail(ptr, "expected " + range + ", got " + j.dump());
-  if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(max))
-    cx.Fail(ptr, "expected " + range + ", got " + j.dump());
-  const long long v = j.get<long long>();
-  if (v < min || v > max) cx.Fail(ptr, "expected " + range + ", got " + std::to_string(v));
-  return v;
-}
-
-std::string String(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_string()) cx.Fail(ptr, "expected a string, got " + j.dump());
-  return j.get<std::string>();
-}
-
-bool Bool(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_boolean()) cx.Fail(ptr, "expected true or false, got " + j.dump());
-  return j.get<bool>();
-}
-
-std::string Pointer(const Ctx& cx, const json& j, const std::string& ptr) {
-  const std::string p = String(cx, j, ptr);
-  if (p.empty() || p[0] != '/') cx.Fail(ptr, "\"" + p + "\" is not a JSON pointer (/a/b)");
-  try {
-    (void)json::json_pointer(p);
-  } catch (const json::exception&) {
-    cx.Fail(ptr, "\"" + p + "\" is not a valid JSON pointer");
-  }
-  return p;
-}
-
-const json& List(const Ctx& cx, const json& j, const std::string& ptr) {
-  if (!j.is_array()) cx.Fail(ptr, "expected a list, got " + j.dump());
-  return j;
-}
-
-bool NameOk(const std::string& n) {
-  if (n.empty() || n.size() > 100) return false;
-  for (char c : n)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'))
-      return false;
-  return true;
-}
-
-std::string OneOf(const Ctx& cx, const json& j, const std::string& ptr,
-                  const std::vector<std::string>& allowed) {
-  const std::string v = String(cx, j, ptr);
-  std::string list;
-  for (const std::string& a : allowed) {
-    if (v == a) return v;
-    list += (list.empty() ? "" : ", ") + a;
-  }
-  cx.Fail(ptr, "\"" + v + "\" is not one of: " + list);
-}
-
-std::vector<TuneRuns> LoadRuns(const Ctx& cx, const json& j, const std::string& ptr) {
+std::vector<TuneRuns> LoadRuns(const KeyTableReader& cx, const json& j, const std::string& ptr) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(cx.source).parent_path();
+  const fs::path dir = fs::path(cx.source()).parent_path();
   std::vector<TuneRuns> out;
-  const json& l = List(cx, j, ptr);
+  const json& l = cx.List(j, ptr);
   for (size_t i = 0; i < l.size(); ++i) {
     const std::string rp = ptr + "/" + std::to_string(i);
-    CheckKeys(cx, l[i], "runs[]", rp);
+    cx.CheckKeys(l[i], "runs[]", rp);
     TuneRuns r;
-    const fs::path f = String(cx, l[i]["file"], rp + "/file");
+    const fs::path f = cx.String(l[i]["file"], rp + "/file");
     r.file = (f.is_absolute() ? f : dir / f).lexically_normal().string();
     if (!fs::is_regular_file(r.file)) cx.Fail(rp + "/file", "no such file: " + r.file);
     if (l[i].contains("only"))
-      for (const json& p : List(cx, l[i]["only"], rp + "/only"))
-        r.only.push_back(String(cx, p, rp + "/only"));
+      for (const json& p : cx.List(l[i]["only"], rp + "/only"))
+        r.only.push_back(cx.String(p, rp + "/only"));
     out.push_back(std::move(r));
   }
   return out;
@@ -202,18 +104,18 @@ const std::vector<std::string>& TuneAlgorithms() {
 }
 
 TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
-  const Ctx cx{source};
-  CheckKeys(cx, doc, "", "");
+  const KeyTableReader cx(source, Keys());
+  cx.CheckKeys(doc, "", "");
   TuneSpec s;
   s.source = source;
   s.doc = nlohmann::ordered_json::parse(doc.dump());
-  if (Integer(cx, doc["schema_version"], "/schema_version", 0, 1000) != kTuneSchemaVersion)
+  if (cx.Integer(doc["schema_version"], "/schema_version", 0, 1000) != kTuneSchemaVersion)
     cx.Fail("/schema_version", "expected 1, got " + doc["schema_version"].dump());
-  s.name = String(cx, doc["name"], "/name");
-  if (!NameOk(s.name))
+  s.name = cx.String(doc["name"], "/name");
+  if (!IsPlainName(s.name, 100))
     cx.Fail("/name", "\"" + s.name + "\" must be 1-100 letters, digits, '.', '_' or '-'");
-  if (doc.contains("description")) s.description = String(cx, doc["description"], "/description");
-  s.mode = OneOf(cx, doc["mode"], "/mode", {"recip", "exp"});
+  if (doc.contains("description")) s.description = cx.String(doc["description"], "/description");
+  s.mode = cx.OneOf(doc["mode"], "/mode", {"recip", "exp"});
   s.training = LoadRuns(cx, doc["training"], "/training");
   if (s.training.empty()) cx.Fail("/training", "needs at least one scenario file");
   if (doc.contains("validation")) s.validation = LoadRuns(cx, doc["validation"], "/validation");
@@ -221,24 +123,24 @@ TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
     if (!doc["set"].is_object()) cx.Fail("/set", "expected an object of pointer: value");
     for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
       const std::string p = "/set/" + PointerToken(it.key());
-      s.set.push_back({Pointer(cx, json(it.key()), p), it.value()});
+      s.set.push_back({cx.Pointer(json(it.key()), p), it.value()});
     }
   }
 
-  const json& ps = List(cx, doc["parameters"], "/parameters");
+  const json& ps = cx.List(doc["parameters"], "/parameters");
   if (ps.empty() || ps.size() > 4) cx.Fail("/parameters", "expected 1 to 4 parameters");
   std::set<std::string> names;
   for (size_t i = 0; i < ps.size(); ++i) {
     const std::string pp = "/parameters/" + std::to_string(i);
-    CheckKeys(cx, ps[i], "parameters[]", pp);
+    cx.CheckKeys(ps[i], "parameters[]", pp);
     TuneParameter p;
     p.name =
-        OneOf(cx, ps[i]["name"], pp + "/name", {"alpha_per_N", "beta_s_per_N", "U", "sigma_max"});
+        cx.OneOf(ps[i]["name"], pp + "/name", {"alpha_per_N", "beta_s_per_N", "U", "sigma_max"});
     if (!names.insert(p.name).second) cx.Fail(pp + "/name", "\"" + p.name + "\" repeats");
-    p.low = Number(cx, ps[i]["low"], pp + "/low");
-    p.high = Number(cx, ps[i]["high"], pp + "/high");
+    p.low = cx.Number(ps[i]["low"], pp + "/low");
+    p.high = cx.Number(ps[i]["high"], pp + "/high");
     if (ps[i].contains("scale"))
-      p.log = OneOf(cx, ps[i]["scale"], pp + "/scale", {"log", "linear"}) == "log";
+      p.log = cx.OneOf(ps[i]["scale"], pp + "/scale", {"log", "linear"}) == "log";
     if (p.low < 0)
       cx.Fail(pp + "/low", "must be >= 0 (every DAHI key is), got " + ps[i]["low"].dump());
     if (p.log && p.low <= 0) cx.Fail(pp + "/low", "must be > 0 on a log scale");
@@ -246,7 +148,7 @@ TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
     if (p.name == "sigma_max" && p.high > 1) cx.Fail(pp + "/high", "sigma_max is at most 1");
     if (ps[i].contains("start")) {
       p.has_start = true;
-      p.start = Number(cx, ps[i]["start"], pp + "/start");
+      p.start = cx.Number(ps[i]["start"], pp + "/start");
       if (p.start < p.low || p.start > p.high)
         cx.Fail(pp + "/start", "must lie within [low, high], got " + ps[i]["start"].dump());
     }
@@ -254,33 +156,33 @@ TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
   }
 
   const json& ob = doc["objective"];
-  CheckKeys(cx, ob, "objective", "/objective");
+  cx.CheckKeys(ob, "objective", "/objective");
   if (ob.contains("terms")) {
-    const json& ts = List(cx, ob["terms"], "/objective/terms");
+    const json& ts = cx.List(ob["terms"], "/objective/terms");
     for (size_t i = 0; i < ts.size(); ++i) {
       const std::string tp = "/objective/terms/" + std::to_string(i);
-      CheckKeys(cx, ts[i], "terms[]", tp);
+      cx.CheckKeys(ts[i], "terms[]", tp);
       TuneTerm t;
-      t.pointer = Pointer(cx, ts[i]["metric"], tp + "/metric");
-      if (ts[i].contains("weight")) t.weight = Number(cx, ts[i]["weight"], tp + "/weight");
+      t.pointer = cx.Pointer(ts[i]["metric"], tp + "/metric");
+      if (ts[i].contains("weight")) t.weight = cx.Number(ts[i]["weight"], tp + "/weight");
       if (ts[i].contains("reduce"))
-        t.max_reduce = OneOf(cx, ts[i]["reduce"], tp + "/reduce", {"mean", "max"}) == "max";
+        t.max_reduce = cx.OneOf(ts[i]["reduce"], tp + "/reduce", {"mean", "max"}) == "max";
       s.terms.push_back(t);
     }
   }
   if (ob.contains("limits")) {
-    const json& ls = List(cx, ob["limits"], "/objective/limits");
+    const json& ls = cx.List(ob["limits"], "/objective/limits");
     for (size_t i = 0; i < ls.size(); ++i) {
       const std::string lp = "/objective/limits/" + std::to_string(i);
-      CheckKeys(cx, ls[i], "limits[]", lp);
+      cx.CheckKeys(ls[i], "limits[]", lp);
       TuneLimit l;
-      l.pointer = Pointer(cx, ls[i]["metric"], lp + "/metric");
+      l.pointer = cx.Pointer(ls[i]["metric"], lp + "/metric");
       if (ls[i].contains("max") == ls[i].contains("min"))
         cx.Fail(lp, "needs exactly one of max, min");
       l.upper = ls[i].contains("max");
-      l.bound = Number(cx, ls[i][l.upper ? "max" : "min"], lp + (l.upper ? "/max" : "/min"));
+      l.bound = cx.Number(ls[i][l.upper ? "max" : "min"], lp + (l.upper ? "/max" : "/min"));
       if (ls[i].contains("weight")) {
-        l.weight = Number(cx, ls[i]["weight"], lp + "/weight");
+        l.weight = cx.Number(ls[i]["weight"], lp + "/weight");
         if (l.weight < 0) cx.Fail(lp + "/weight", "must be >= 0, got " + ls[i]["weight"].dump());
       }
       s.limits.push_back(l);
@@ -289,31 +191,31 @@ TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
   if (s.terms.empty() && s.limits.empty())
     cx.Fail("/objective", "needs at least one term or limit");
   if (ob.contains("failed_run_cost")) {
-    s.failed_run_cost = Number(cx, ob["failed_run_cost"], "/objective/failed_run_cost");
+    s.failed_run_cost = cx.Number(ob["failed_run_cost"], "/objective/failed_run_cost");
     if (s.failed_run_cost < 0) cx.Fail("/objective/failed_run_cost", "must be >= 0");
   }
 
   if (doc.contains("algorithm"))
-    s.algorithm = OneOf(cx, doc["algorithm"], "/algorithm", TuneAlgorithms());
+    s.algorithm = cx.OneOf(doc["algorithm"], "/algorithm", TuneAlgorithms());
   if (doc.contains("max_evaluations"))
-    s.max_evaluations = Integer(cx, doc["max_evaluations"], "/max_evaluations", 1, 100000);
-  if (doc.contains("starts")) s.starts = Integer(cx, doc["starts"], "/starts", 1, 64);
+    s.max_evaluations = cx.Integer(doc["max_evaluations"], "/max_evaluations", 1, 100000);
+  if (doc.contains("starts")) s.starts = cx.Integer(doc["starts"], "/starts", 1, 64);
   if (doc.contains("seed"))
-    s.seed = static_cast<std::uint64_t>(Integer(cx, doc["seed"], "/seed", 0, 1LL << 53));
+    s.seed = static_cast<std::uint64_t>(cx.Integer(doc["seed"], "/seed", 0, 1LL << 53));
   if (doc.contains("xtol_rel")) {
-    s.xtol_rel = Number(cx, doc["xtol_rel"], "/xtol_rel");
+    s.xtol_rel = cx.Number(doc["xtol_rel"], "/xtol_rel");
     if (s.xtol_rel <= 0) cx.Fail("/xtol_rel", "must be > 0, got " + doc["xtol_rel"].dump());
   }
   if (doc.contains("initial_step")) {
-    s.initial_step = Number(cx, doc["initial_step"], "/initial_step");
+    s.initial_step = cx.Number(doc["initial_step"], "/initial_step");
     if (s.initial_step <= 0 || s.initial_step > 1)
       cx.Fail("/initial_step", "must lie in (0, 1], got " + doc["initial_step"].dump());
   }
-  if (doc.contains("keep_series")) s.keep_series = Bool(cx, doc["keep_series"], "/keep_series");
+  if (doc.contains("keep_series")) s.keep_series = cx.Bool(doc["keep_series"], "/keep_series");
   s.preset_name = s.name;
   if (doc.contains("preset_name")) {
-    s.preset_name = String(cx, doc["preset_name"], "/preset_name");
-    if (!NameOk(s.preset_name))
+    s.preset_name = cx.String(doc["preset_name"], "/preset_name");
+    if (!IsPlainName(s.preset_name, 100))
       cx.Fail("/preset_name",
               "\"" + s.preset_name + "\" must be 1-100 letters, digits, '.', '_' or '-'");
   }
@@ -333,23 +235,13 @@ void PrintTuneReference(std::FILE* out) {
                "required key is an error naming the file and the JSON pointer (exit 2). "
                "Whether every run is a DAHI controller of the tuned mode, and every candidate "
                "fits its scenario, is checked before anything runs.\n\n");
-  const char* titles[][2] = {{"", "Top level"},
-                             {"runs[]", "`/training/N`, `/validation/N`"},
-                             {"parameters[]", "`/parameters/N`"},
-                             {"objective", "`/objective`"},
-                             {"terms[]", "`/objective/terms/N`"},
-                             {"limits[]", "`/objective/limits/N`"}};
-  for (const auto& t : titles) {
-    std::fprintf(out, "## %s\n\n| key | type | default | meaning |\n|---|---|---|---|\n", t[1]);
-    for (const KeyDoc& k : Keys())
-      if (std::string(k.section) == t[0]) {
-        const std::string def = k.def[0] == '\0'            ? "required"
-                                : std::string(k.def) == "—" ? "—"
-                                                            : std::string("`") + k.def + "`";
-        std::fprintf(out, "| `%s` | %s | %s | %s |\n", k.key, k.type, def.c_str(), k.meaning);
-      }
-    std::fprintf(out, "\n");
-  }
+  PrintKeyTables(out, Keys(),
+                 {{"", "Top level"},
+                  {"runs[]", "`/training/N`, `/validation/N`"},
+                  {"parameters[]", "`/parameters/N`"},
+                  {"objective", "`/objective`"},
+                  {"terms[]", "`/objective/terms/N`"},
+                  {"limits[]", "`/objective/limits/N`"}});
 }
 
 }  // namespace fb

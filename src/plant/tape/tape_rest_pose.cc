@@ -35,6 +35,16 @@ std::deque<std::pair<std::string, TapeRestPose>>& RestPoseCache() {
   return cache;
 }
 
+// The standalone model of p, compiled from its text.
+TapeSim TapeSimOf(const TapeParams& p, const std::string& mjcf) {
+  TapeSim s;
+  s.m.reset(LoadModelFromString(mjcf, "tape-probe.xml"));
+  s.d.reset(MakeData(s.m.get(), "tape-probe.xml"));
+  s.tape = std::make_unique<TapeBinding>(s.m.get(), p, "tape-probe.xml");
+  TakeMujocoWarnings();
+  return s;
+}
+
 }  // namespace
 
 bool TapeSim::Step() {
@@ -67,13 +77,7 @@ TapeSim MakeTapeSim(const TapeParams& p, bool gravity, const TapeSettleOptions& 
                     const std::vector<std::string>& tool_geoms) {
   StandaloneOptions so = StandaloneFor(o, gravity);
   so.extra_worldbody = extra_worldbody;
-  TapeSim s;
-  s.m.reset(LoadModelFromString(StandaloneTapeMjcf(BuildTapeFragment(p, tool_geoms), so),
-                                "tape-probe.xml"));
-  s.d.reset(MakeData(s.m.get(), "tape-probe.xml"));
-  s.tape = std::make_unique<TapeBinding>(s.m.get(), p, "tape-probe.xml");
-  TakeMujocoWarnings();
-  return s;
+  return TapeSimOf(p, StandaloneTapeMjcf(BuildTapeFragment(p, tool_geoms), so));
 }
 
 SettleResult SettleTape(TapeSim& s, double a_m, double force_N, const TapeSettleOptions& o) {
@@ -115,10 +119,12 @@ SettleResult SettleTape(TapeSim& s, double a_m, double force_N, const TapeSettle
 
 namespace {
 
-// The settle itself: the tape alone under gravity, damped by beta × stiffness.
-TapeRestPose SettleRestPose(const TapeParams& p, const TapeSettleOptions& o, double beta) {
+// The settle itself: the tape alone under gravity (mjcf: its standalone model), damped by
+// beta × stiffness.
+TapeRestPose SettleRestPose(const TapeParams& p, const std::string& mjcf,
+                            const TapeSettleOptions& o, double beta) {
   TapeRestPose pose;
-  TapeSim s = MakeTapeSim(p, /*gravity=*/true, o);
+  TapeSim s = TapeSimOf(p, mjcf);
   s.SetDampingCoefficient(beta);
   const double a = p.support == TapeSupport::kClamped ? 0.5 * p.length_m : p.length_m;
   const SettleResult r = SettleTape(s, a, 0.0, o);
@@ -140,15 +146,15 @@ TapeRestPose ComputeTapeRestPose(const TapeParams& p, const TapeSettleOptions& o
   const double beta = settle.StiffnessDampingCoefficient_s();
   // What the settle depends on, all of it: the standalone model's text, the damping it settles
   // with and the options.
-  const std::string key = StandaloneTapeMjcf(BuildTapeFragment(p, {}), StandaloneFor(o)) + "\n" +
-                          MjcfNumber(beta) + " " + MjcfNumber(o.max_settle_s) + " " +
+  const std::string mjcf = StandaloneTapeMjcf(BuildTapeFragment(p, {}), StandaloneFor(o));
+  const std::string key = mjcf + "\n" + MjcfNumber(beta) + " " + MjcfNumber(o.max_settle_s) + " " +
                           MjcfNumber(o.settle_tolerance);
   {
     std::lock_guard<std::mutex> lock(RestPoseCacheMutex());
     for (const auto& [k, pose] : RestPoseCache())
       if (k == key) return pose;
   }
-  TapeRestPose pose = SettleRestPose(p, o, beta);
+  TapeRestPose pose = SettleRestPose(p, mjcf, o, beta);
   std::lock_guard<std::mutex> lock(RestPoseCacheMutex());
   auto& cache = RestPoseCache();
   if (cache.size() >= kRestPoseCacheSize) cache.pop_front();
