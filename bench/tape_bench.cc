@@ -4,12 +4,14 @@
 // 4 s: 2 s of contact, 2 s of tracking, the stage moving from 1 s) once per variant, in a
 // rotating order, through Prepare and Simulate: what `forcebench run` does short of writing
 // files. The variants:
-//   uniform40   hinge_weights uniform, N = 40, 0.5 ms step, contact 2 ms (the former model, the
-//               reference; its far clamp is today's)
-//   gregory40   gregory, N = 40, 0.5 ms, contact 3 ms (the shipped tape at the former step)
-//   shipped     gregory, N = 40, 1 ms, contact 3 ms: the paper-exp suite as shipped
-//   simpson24   simpson, N = 24, armature 6e-5, 0.5 ms, contact 3 ms (the beam cases at a
-//               smaller N; the tracking ripple grows, see the README)
+//   uniform40   hinge_weights uniform, N = 40, 0.5 ms step, contact 2 ms, no command delay (the
+//               former model and loop, the reference; its far clamp is today's)
+//   gregory40   gregory, N = 40, 0.5 ms, contact 3 ms, no delay (the shipped tape at the former
+//               step and loop)
+//   shipped     gregory, N = 40, 1 ms, contact 3 ms, 1 ms command delay: the paper-exp suite as
+//               shipped
+//   simpson24   simpson, N = 24, armature 6e-5, 0.5 ms, contact 3 ms, no delay (the beam cases
+//               at a smaller N; the tracking ripple grows, see the README)
 // Counters: <variant>_cpu_ms_per_sim_s, the median over the rounds of this thread's CPU time
 // per simulated second, and <variant>_over_uniform40_min / _median, the ratio of each round.
 // CPU time of the calling thread, so a busy machine disturbs the ratios little; for
@@ -35,11 +37,12 @@ struct Variant {
   double armature;
   double timestep_s;
   double contact_timeconst_s;
+  double command_delay_s;
 };
-constexpr Variant kVariants[] = {{"uniform40", "uniform", 40, 1e-4, 0.0005, 0.002},
-                                 {"gregory40", "gregory", 40, 1e-4, 0.0005, 0.003},
-                                 {"shipped", "gregory", 40, 1e-4, 0.001, 0.003},
-                                 {"simpson24", "simpson", 24, 6e-5, 0.0005, 0.003}};
+constexpr Variant kVariants[] = {{"uniform40", "uniform", 40, 1e-4, 0.0005, 0.002, 0.0},
+                                 {"gregory40", "gregory", 40, 1e-4, 0.0005, 0.003, 0.0},
+                                 {"shipped", "gregory", 40, 1e-4, 0.001, 0.003, 0.001},
+                                 {"simpson24", "simpson", 24, 6e-5, 0.0005, 0.003, 0.0}};
 constexpr int kNumVariants = sizeof(kVariants) / sizeof(kVariants[0]);
 
 fb::Scenario Load(const std::string& support, const Variant& v) {
@@ -51,7 +54,8 @@ fb::Scenario Load(const std::string& support, const Variant& v) {
       fb::ParseOverride("/workpiece/segments=" + std::to_string(v.segments)),
       fb::ParseOverride("/workpiece/hinge_armature_kg_m2=" + std::to_string(v.armature)),
       fb::ParseOverride("/physics/timestep_s=" + std::to_string(v.timestep_s)),
-      fb::ParseOverride("/workpiece/contact_timeconst_s=" + std::to_string(v.contact_timeconst_s))};
+      fb::ParseOverride("/workpiece/contact_timeconst_s=" + std::to_string(v.contact_timeconst_s)),
+      fb::ParseOverride("/control/command_delay_s=" + std::to_string(v.command_delay_s))};
   if (support == "moving_elastic") o.push_back(fb::ParseOverride("/workpiece/stage_start_s=1"));
   const std::string file = std::string(FB_SOURCE_DIR) + "/scenarios/paper-exp/" + support + ".json";
   return fb::LoadScenarioFile(file, o, {"exp-*-dahi-exp"}).at(0);

@@ -22,9 +22,17 @@ def get(m, ptr):
     return m
 
 
+def value(run, ptr):
+    """A metric of a run's metrics.json, or of a baseline entry; None where the run has none
+    (the PI runs report no sigma)."""
+    try:
+        return get(run, ptr) if "force_true" in run else run["metrics"][ptr]
+    except KeyError:
+        return None
+
+
 def values(runs):
-    return {(n, r): get(runs[r], p) if isinstance(runs[r], dict) and "force_true" in runs[r]
-            else runs[r]["metrics"][p] for n, p in ptrs.items() for r in runs}
+    return {(n, r): value(runs[r], p) for n, p in ptrs.items() for r in runs}
 
 
 baseline_runs = base["runs"]

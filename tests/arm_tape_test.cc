@@ -215,7 +215,8 @@ TEST_F(ArmTapeTest, ContactTimeConstantBelowThreeTimestepsIsALoadError) {
 
 TEST_F(ArmTapeTest, FarClampTimeConstantIsCheckedOnlyWhereTheTapeIsClamped) {
   const std::vector<std::string> sets = {"/physics/timestep_s=0.002",
-                                         "/workpiece/contact_timeconst_s=0.006"};
+                                         "/workpiece/contact_timeconst_s=0.006",
+                                         "/control/command_delay_s=0.002"};
   EXPECT_NO_THROW(TapeScenario("elastic", sets));  // clamp_timeconst_s 0.002 < 2 dt, unused
   try {
     TapeScenario("clamped", sets);

@@ -40,6 +40,19 @@ std::vector<Scenario> Cases() {
   std::vector<std::string> moving = tape;
   moving.push_back("/workpiece/stage_start_s=0.1");
   s.push_back(test::Load("scenarios/paper-exp/moving_elastic.json", moving, {"*-dahi-exp"})[0]);
+  // A command delay: the servo's update for a tick's first step comes before the reading, and
+  // that step reuses the reading's whole forward pass; one step on the plate (whose passive
+  // inputs BeforeStep sets), two on the arm's sine plate, one on the moving tape.
+  s.push_back(test::Load(
+      "scenarios/paper-sim/plane.json",
+      {"/task/duration_s=0.6", "/task/tracking_start_s=0.3", "/control/command_delay_s=0.0005"},
+      {"*-ahi-0.05"})[0]);
+  s.push_back(test::Load(
+      "scenarios/arm-sim/sine.json",
+      {"/task/duration_s=0.6", "/task/tracking_start_s=0.3", "/control/command_delay_s=0.001"},
+      {"*-dahi-recip"})[0]);
+  moving.push_back("/control/command_delay_s=0.001");
+  s.push_back(test::Load("scenarios/paper-exp/moving_elastic.json", moving, {"*-dahi-exp"})[0]);
   return s;
 }
 
@@ -56,7 +69,7 @@ RunResult Simulated(const Scenario& s, bool reuse_forward) {
 
 TEST(StepLoop, ReusingTheForwardPassAtTkChangesNoBit) {
   for (const Scenario& s : Cases()) {
-    SCOPED_TRACE(s.name);
+    SCOPED_TRACE(s.name + ", command delay " + std::to_string(s.control.command_delay_s) + " s");
     const RunResult plain = Simulated(s, false), reused = Simulated(s, true);
     ASSERT_EQ(plain.outcome, Outcome::kCompleted) << plain.reason;
     ASSERT_EQ(reused.outcome, Outcome::kCompleted) << reused.reason;
@@ -73,11 +86,26 @@ TEST(StepLoop, ReusingTheForwardPassAtTkChangesNoBit) {
   }
 }
 
+// A command delay is physics, not bookkeeping: half a millisecond moves every run on the
+// slider's stiff plate, the impact most (measured: DAHI exp's overshoot by 0.61 points, RMSE by
+// at most 0.7 %), here held within 1 point and 2 % + 0.1 mN.
+TEST(StepLoop, AOneStepCommandDelayMovesThePlaneRunsLittle) {
+  const auto at_once = test::RunAll(test::Load("scenarios/paper-sim/plane.json"));
+  const auto delayed = test::RunAll(
+      test::Load("scenarios/paper-sim/plane.json", {"/control/command_delay_s=0.0005"}));
+  ASSERT_EQ(at_once.size(), 6u);
+  ASSERT_EQ(delayed.size(), 6u);
+  test::ExpectSameHeadlineMetrics(at_once, delayed, 1.0, 0.02, 0.0001);
+  const std::string rmse = "/force_true/tracking/rmse_N";
+  for (const auto& [name, r] : at_once)
+    EXPECT_NE(test::Metric(r, rmse), test::Metric(delayed.at(name), rmse)) << name;
+}
+
 TEST(Bench, TheRawLoopReplaysTheHarnessRunExactly) {
   BenchOptions o;
   o.rounds = 2;
   for (const Scenario& s : Cases()) {
-    SCOPED_TRACE(s.name);
+    SCOPED_TRACE(s.name + ", command delay " + std::to_string(s.control.command_delay_s) + " s");
     const BenchRun b = BenchScenario(s, o);
     EXPECT_EQ(b.replay_max_abs_dqpos, 0.0);
     // 0.6 s / 4 ms ticks, 8 steps each at 0.5 ms (the plate), 4 at 1 ms (the tape)

@@ -62,6 +62,14 @@ std::vector<BadCase> Cases() {
        "/control/controller/b_d_N_s_per_m: b_d*T/m_d = 2.4 breaks the explicit-Euler limit"},
       {"substeps", Replace(v, "\"task\"", "\"physics\": {\"timestep_s\": 0.0007}, \"task\""), "",
        "/physics/timestep_s: 0.0007 does not divide the control period 0.004"},
+      {"delay_not_whole",
+       Replace(v, "\"control\": {", "\"control\": {\"command_delay_s\": 0.0007, "), "",
+       "/control/command_delay_s: 0.0007 is not a whole number of timesteps (0.0005 s) below the "
+       "control period 0.004"},
+      {"delay_a_period", Replace(v, "\"control\": {", "\"control\": {\"command_delay_s\": 0.004, "),
+       "",
+       "/control/command_delay_s: 0.004 is not a whole number of timesteps (0.0005 s) below the "
+       "control period 0.004"},
       {"tracking_after_end", Replace(v, "\"tracking_start_s\": 0.1", "\"tracking_start_s\": 3"), "",
        "/task/tracking_start_s: 3 is after the end of the run (duration_s = 0.2)"},
       {"schema_version", Replace(v, "\"schema_version\": 1", "\"schema_version\": 7"), "",

@@ -219,6 +219,9 @@ TEST(SweepErrors, MalformedSweepFiles) {
   ExpectRefused(Sweep({kSigma, kBd}, {{"combine", "zip"}}),
                 {"zip needs axes of equal length", "axis b_d has 2 points"});
   ExpectRefused(Sweep({kSigma}, {{"combine", "random"}}), {"/samples", "required"});
+  // A count beyond an int is refused, not wrapped (4294967297 would have become 1).
+  ExpectRefused(Sweep({kSigma}, {{"replicates", 4294967297LL}}),
+                {"/replicates: expected a whole number in [1, 2147483647], got 4294967297"});
   ExpectRefused(Sweep({{{"pointer", "sigma"}, {"values", {1}}}}),
                 {"/axes/0/pointer", "not a JSON pointer"});
   ExpectRefused(Sweep({kSigma}, {{"objectives", {{{"metric", "rmse"}}}}}),

@@ -402,6 +402,11 @@ Scenario Validate(const Context& cx, const ScenarioSchema& schema, const json& d
   if (ExactRatio(T, dt) == 0)
     cx.Fail("/physics/timestep_s", Number(dt) + " does not divide the control period " + Number(T) +
                                        " into a whole number of substeps");
+  const double delay = s.control.command_delay_s;
+  if (delay > 0 && (ExactRatio(delay, dt) == 0 || ExactRatio(delay, dt) >= ExactRatio(T, dt)))
+    cx.Fail("/control/command_delay_s", Number(delay) + " is not a whole number of timesteps (" +
+                                            Number(dt) + " s) below the control period " +
+                                            Number(T));
   const double duration = s.task.duration_s;
   if (ExactRatio(duration, T) == 0)
     cx.Fail("/task/duration_s",

@@ -23,10 +23,19 @@ struct PhysicsParams {
 
 struct ControlParams {
   double period_s = 0.004;
+  double command_delay_s = 0.0;
 
   template <class V>
   void Visit(V& v) {
     v(period_s, Number("period_s", 1e-4, 1.0, "control period T"));
+    v(command_delay_s,
+      Number("command_delay_s", 0.0, 1.0,
+             "time from t_k until the servo follows the command computed at t_k, a whole number "
+             "of timesteps below period_s; 0: at once (the servo's first step of the tick uses "
+             "it). Until then the servo, still at every physics step on the current state, "
+             "tracks the previous command; with a delay of a step or more the reading at t_k "
+             "sees the servo's torque of the step from t_k, which that step then reuses whole "
+             "(no second constraint solve a tick)"));
   }
 };
 

@@ -109,7 +109,7 @@ double Unwrap(double a, double ref) {
 ArmPlant::ArmPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
     : MujocoPlant(ModelWithWorkpiece(s.plant.As<ArmParams>().model, *workpiece),
                   s.plant.As<ArmParams>().model, s.period_s(), s.timestep_s(),
-                  IntegratorFromName(s.physics.integrator)),
+                  IntegratorFromName(s.physics.integrator), s.control.command_delay_s),
       workpiece_(std::move(workpiece)) {
   const ArmParams& p = s.plant.As<ArmParams>();
   const std::string& name = model_name();
@@ -270,7 +270,9 @@ void ArmPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, double
   mjData* dd = d();
   workpiece_->BeforeStep(mm, dd, t_s, x_path_m);
   // The joint servos, at the physics rate, on the finely interpolated targets.
-  const double s = std::clamp((t_s - tick_t0_) / period_s(), 0.0, 1.0);
+  // Beyond 1 while a command delay holds the next command back: the servos go on along this
+  // tick's segment.
+  const double s = std::max(0.0, (t_s - tick_t0_) / period_s());
   const double from[2] = {q_from_.q1, q_from_.q2}, to[2] = {q_to_.q1, q_to_.q2};
   double e[2], e_dot[2], g_hat[2];
   for (int i = 0; i < 2; ++i) {

@@ -83,7 +83,10 @@ bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error)
         mj_checkVel(m, d);
         const bool reset =
             d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number != resets;
-        mj_forwardSkip(m, d, reset ? mjSTAGE_NONE : valid, /*skipsensor=*/1);
+        // valid = mjSTAGE_ACC: d holds this step's whole forward pass (mj_forwardSkip would
+        // still run the acceleration stage and the constraint solver).
+        if (reset || valid < mjSTAGE_ACC)
+          mj_forwardSkip(m, d, reset ? mjSTAGE_NONE : valid, /*skipsensor=*/1);
         mj_checkAcc(m, d);
         if (m->opt.integrator == mjINT_RK4)
           mj_RungeKutta(m, d, 4);

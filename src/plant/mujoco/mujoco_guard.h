@@ -57,12 +57,12 @@ bool GuardedStep(const mjModel* m, mjData* d, std::string* error);
 bool GuardedForward(const mjModel* m, mjData* d, std::string* error);
 
 // One physics step, to the same state as mj_step, for a caller that reads sensors itself with
-// a forward pass: the stages up to and including `valid` (an mjtStage: mjSTAGE_NONE, _POS or
-// _VEL) are taken as already computed for the current state and inputs (by mj_forward at this
-// state, with nothing those stages read changed since), and sensors are not evaluated, so
-// sensordata keeps its values. mj_step's checks run as in mj_step; a check that resets the
-// state recomputes every stage. Euler and RK4; the implicit integrator (whose step 2.2.2 does
-// not export) runs mj_step.
+// a forward pass: the stages up to and including `valid` (an mjtStage: mjSTAGE_NONE, _POS, _VEL,
+// or _ACC for the whole pass, so that the step only integrates) are taken as already computed
+// for the current state and inputs (by mj_forward at this state, with nothing those stages read
+// changed since), and sensors are not evaluated, so sensordata keeps its values. mj_step's
+// checks run as in mj_step; a check that resets the state recomputes every stage. Euler and RK4;
+// the implicit integrator (whose step 2.2.2 does not export) runs mj_step.
 bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error);
 
 // Guarded allocation and set-up calls; a MuJoCo error throws MujocoError naming model_name.

@@ -97,7 +97,7 @@ void SetSubtreeMass(mjModel* m, int body, double mass_kg) {
 }
 
 MujocoPlant::MujocoPlant(std::string mjcf, std::string model_name, double period_s,
-                         double timestep_s, int integrator)
+                         double timestep_s, int integrator, double command_delay_s)
     : model_name_(std::move(model_name)), model_xml_(std::move(mjcf)), period_s_(period_s) {
   m_.reset(LoadModelFromString(model_xml_, model_name_, ModelsDir() + "/" + model_name_));
   mjModel* m = m_.get();
@@ -109,6 +109,12 @@ MujocoPlant::MujocoPlant(std::string mjcf, std::string model_name, double period
   n_sub_ = static_cast<int>(ExactRatio(period_s, m->opt.timestep));
   if (n_sub_ <= 0)
     throw InputError(model_name_ + ": the control period is not a whole number of timesteps");
+  delay_steps_ =
+      command_delay_s > 0 ? static_cast<int>(ExactRatio(command_delay_s, timestep_s)) : 0;
+  if (command_delay_s > 0 && (delay_steps_ <= 0 || delay_steps_ >= n_sub_))
+    throw InputError(model_name_ +
+                     ": the command delay is not a whole number of timesteps below "
+                     "the control period");
   d_.reset(MakeData(m, model_name_));
 }
 
@@ -160,6 +166,7 @@ void MujocoPlant::ReplaceModel(mjModel* m) {
 }
 
 bool MujocoPlant::ForwardAndRead(double x_path_m, std::string* reason) {
+  if (delay_steps_ > 0) warm_start_found_.assign(d_->qacc_warmstart, d_->qacc_warmstart + m_->nv);
   forward_current_ = GuardedForward(m_.get(), d_.get(), reason);
   if (!forward_current_) return false;
   // The contact force on the workpiece in world coordinates: the contact frame's rows are the
@@ -198,18 +205,32 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
   AdvanceResult r;
   const double dt = m_->opt.timestep;
   const int warnings_before = DivergenceWarningCount(d_.get());
-  BeginTick(k, x_c_m, z_c_m);
   for (int i = 0; i < n_sub_; ++i) {
+    if (i == delay_steps_) BeginTick(k, x_c_m, z_c_m);
     const double t = TickTime(k, period_s_) + i * dt;
-    BeforeStep(t, x_c_m, z_c_m, path.x_m + path.speed_m_per_s * (i * dt));
-    if (steps_) RecordedInputs().Append(m_.get(), d_.get(), steps_);
+    // With a command delay, the servo's update for the first step came before the reading's
+    // forward pass (below), so that step steps on exactly what the pass evaluated.
+    const bool updated_before_read = i == 0 && delay_steps_ > 0;
+    if (!updated_before_read) BeforeStep(t, x_c_m, z_c_m, path.x_m + path.speed_m_per_s * (i * dt));
     const bool reuse = i == 0 && forward_current_ && reuse_forward_;
+    // The reading's pass is this step's, solved from the warm start it found; it left its own
+    // solution as the warm start. A plain mj_step, and the record of this step, start from the
+    // one it found, so that they solve what the pass solved.
+    const bool pass_is_step = updated_before_read && forward_current_;
+    const int nv = m_->nv;
+    if (pass_is_step) {
+      warm_start_left_.assign(d_->qacc_warmstart, d_->qacc_warmstart + nv);
+      mju_copy(d_->qacc_warmstart, warm_start_found_.data(), nv);
+    }
+    if (steps_) RecordedInputs().Append(m_.get(), d_.get(), steps_);
+    if (pass_is_step && reuse) mju_copy(d_->qacc_warmstart, warm_start_left_.data(), nv);
     forward_current_ = false;
+    const int valid = !reuse                ? mjSTAGE_NONE
+                      : updated_before_read ? mjSTAGE_ACC
+                                            : BeforeStepChanges() - 1;
     std::string err;
-    const bool stepped = reuse_forward_
-                             ? GuardedStepFrom(m_.get(), d_.get(),
-                                               reuse ? BeforeStepChanges() - 1 : mjSTAGE_NONE, &err)
-                             : GuardedStep(m_.get(), d_.get(), &err);
+    const bool stepped = reuse_forward_ ? GuardedStepFrom(m_.get(), d_.get(), valid, &err)
+                                        : GuardedStep(m_.get(), d_.get(), &err);
     if (!stepped) {
       r.ok = false;
       r.reason = "MuJoCo error: " + err;
@@ -239,7 +260,9 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
   if (std::fabs(d_->time - TickTime(k + 1, period_s_)) > 1e-9 * (1.0 + d_->time))
     throw std::logic_error("physics time " + std::to_string(d_->time) + " != t_{k+1}");
   BeforeRead(TickTime(k + 1, period_s_));
-  if (!ForwardAndRead(path.x_m + path.speed_m_per_s * period_s_, &r.reason)) {
+  const double x_path_next = path.x_m + path.speed_m_per_s * period_s_;
+  if (delay_steps_ > 0) BeforeStep(TickTime(k + 1, period_s_), x_c_m, z_c_m, x_path_next);
+  if (!ForwardAndRead(x_path_next, &r.reason)) {
     r.ok = false;
     r.reason = "MuJoCo error: " + r.reason;
   }

@@ -49,9 +49,10 @@ struct StepInputs {
 class MujocoPlant : public Plant {
  public:
   // Compiles mjcf (named model_name in messages) and sets its timestep and integrator.
-  // period_s / timestep_s must be whole (the scenario loader checks it). Throws InputError.
+  // period_s / timestep_s must be whole, and command_delay_s a whole number of timesteps below
+  // period_s (the scenario loader checks both). Throws InputError.
   MujocoPlant(std::string mjcf, std::string model_name, double period_s, double timestep_s,
-              int integrator);
+              int integrator, double command_delay_s);
   ~MujocoPlant() override;
 
   PlantReading Read() const override { return reading_; }
@@ -78,9 +79,11 @@ class MujocoPlant : public Plant {
   }
 
  protected:
-  // Called once at the start of each tick with the new command, before its substeps.
+  // Called once a tick with the new command, before the first physics step that follows it:
+  // the tick's first, or with a command delay of d steps its step d.
   virtual void BeginTick(Tick /*k*/, double /*x_c_m*/, double /*z_c_m*/) {}
-  // Called before every physics step with the time at the start of that step.
+  // Called before every physics step with the time at the start of that step (with a command
+  // delay, the tick's first step's call comes before the forward pass that reads t_k).
   virtual void BeforeStep(double t_s, double x_c_m, double z_c_m, double x_path_m) = 0;
   // The earliest MuJoCo stage whose inputs BeforeStep changes (see Workpiece::ChangedStage;
   // setting ctrl changes mjSTAGE_ACC's). The first step of a tick reuses the stages before it
@@ -128,6 +131,9 @@ class MujocoPlant : public Plant {
   std::string model_xml_;  // the base MJCF until FinishModel, then the MJCF simulated
   double period_s_;
   int n_sub_;
+  int delay_steps_ = 0;  // command_delay_s in physics steps, below n_sub_
+  // With a delay: the solver's warm start the reading's forward pass found, and the one it left.
+  std::vector<mjtNum> warm_start_found_, warm_start_left_;
   std::vector<char> is_tool_geom_, is_workpiece_geom_;  // by geom id
   double f_normal_N_ = 0.0;
   bool reuse_forward_ = true;

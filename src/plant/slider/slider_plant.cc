@@ -12,7 +12,7 @@ namespace fb {
 SliderPlant::SliderPlant(const Scenario& s, std::unique_ptr<Workpiece> workpiece)
     : MujocoPlant(ModelWithWorkpiece(s.plant.As<SliderParams>().model, *workpiece),
                   s.plant.As<SliderParams>().model, s.period_s(), s.timestep_s(),
-                  IntegratorFromName(s.physics.integrator)),
+                  IntegratorFromName(s.physics.integrator), s.control.command_delay_s),
       workpiece_(std::move(workpiece)) {
   const SliderParams& p = s.plant.As<SliderParams>();
   const std::string& name = model_name();
@@ -82,7 +82,9 @@ void SliderPlant::BeforeStep(double t_s, double /*x_c_m*/, double /*z_c_m*/, dou
   // The workpiece (the spring plate: k_e(t), the rest height under the path, the fixture).
   workpiece_->BeforeStep(mm, dd, t_s, x_path_m);
   // The servo, at the physics rate, on the finely interpolated command.
-  const double s = std::clamp((t_s - tick_t0_) / period_s(), 0.0, 1.0);
+  // Beyond 1 while a command delay holds the next command back: the servo goes on along this
+  // tick's segment.
+  const double s = std::max(0.0, (t_s - tick_t0_) / period_s());
   const double z_t = z_from_ + s * (z_to_ - z_from_);
   const double z_t_dot = (z_to_ - z_from_) / period_s();
   last_servo_force_N_ =
