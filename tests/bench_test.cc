@@ -53,6 +53,12 @@ std::vector<Scenario> Cases() {
       {"*-dahi-recip"})[0]);
   moving.push_back("/control/command_delay_s=0.001");
   s.push_back(test::Load("scenarios/paper-exp/moving_elastic.json", moving, {"*-dahi-exp"})[0]);
+  // The implicit integrator, whose step is mj_step's whatever the reuse: the first step still
+  // starts from the warm start the reading found.
+  s.push_back(test::Load("scenarios/paper-sim/plane.json",
+                         {"/task/duration_s=0.6", "/task/tracking_start_s=0.3",
+                          "/control/command_delay_s=0.0005", "/physics/integrator=implicit"},
+                         {"*-dahi-exp"})[0]);
   return s;
 }
 

@@ -72,9 +72,12 @@ bool GuardedStep(const mjModel* m, mjData* d, std::string* error) {
   return TryMujoco([m, d] { mj_step(m, d); }, error);
 }
 
+bool StepReusesForward(const mjModel* m) {
+  return m->opt.integrator != mjINT_IMPLICIT && (m->opt.enableflags & mjENBL_FWDINV) == 0;
+}
+
 bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error) {
-  if (m->opt.integrator == mjINT_IMPLICIT || (m->opt.enableflags & mjENBL_FWDINV) != 0)
-    return GuardedStep(m, d, error);
+  if (!StepReusesForward(m)) return GuardedStep(m, d, error);
   return TryMujoco(
       [m, d, valid] {
         // mj_step's pipeline (engine_forward.c): check, forward, check, integrate.

@@ -64,6 +64,8 @@ bool GuardedForward(const mjModel* m, mjData* d, std::string* error);
 // checks run as in mj_step; a check that resets the state recomputes every stage. Euler and RK4;
 // the implicit integrator (whose step 2.2.2 does not export) runs mj_step.
 bool GuardedStepFrom(const mjModel* m, mjData* d, int valid, std::string* error);
+// Whether GuardedStepFrom reuses the forward pass for m (false: it runs mj_step).
+bool StepReusesForward(const mjModel* m);
 
 // Guarded allocation and set-up calls; a MuJoCo error throws MujocoError naming model_name.
 mjData* MakeData(const mjModel* m, const std::string& model_name);

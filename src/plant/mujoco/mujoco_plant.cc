@@ -223,7 +223,8 @@ AdvanceResult MujocoPlant::Advance(Tick k, double x_c_m, double z_c_m, const Pat
       mju_copy(d_->qacc_warmstart, warm_start_found_.data(), nv);
     }
     if (steps_) RecordedInputs().Append(m_.get(), d_.get(), steps_);
-    if (pass_is_step && reuse) mju_copy(d_->qacc_warmstart, warm_start_left_.data(), nv);
+    if (pass_is_step && reuse && StepReusesForward(m_.get()))
+      mju_copy(d_->qacc_warmstart, warm_start_left_.data(), nv);
     forward_current_ = false;
     const int valid = !reuse                ? mjSTAGE_NONE
                       : updated_before_read ? mjSTAGE_ACC
