@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "core/errors.h"
 #include "scenario/json_strict.h"
@@ -88,6 +89,29 @@ std::string KeyTableReader::OneOf(const json& j, const std::string& ptr,
     list += (list.empty() ? "" : ", ") + a;
   }
   Fail(ptr, "\"" + v + "\" is not one of: " + list);
+}
+
+std::vector<std::string> KeyTableReader::Strings(const json& j, const std::string& ptr) const {
+  std::vector<std::string> out;
+  for (const json& v : List(j, ptr)) out.push_back(String(v, ptr));
+  return out;
+}
+
+std::string KeyTableReader::ExistingFile(const json& j, const std::string& ptr) const {
+  namespace fs = std::filesystem;
+  const fs::path f = String(j, ptr);
+  const std::string path =
+      (f.is_absolute() ? f : fs::path(source_).parent_path() / f).lexically_normal().string();
+  if (!fs::is_regular_file(path)) Fail(ptr, "no such file: " + path);
+  return path;
+}
+
+std::vector<Override> KeyTableReader::Overrides(const json& j, const std::string& ptr) const {
+  if (!j.is_object()) Fail(ptr, "expected an object of pointer: value");
+  std::vector<Override> out;
+  for (auto it = j.begin(); it != j.end(); ++it)
+    out.push_back({Pointer(json(it.key()), ptr + "/" + PointerToken(it.key())), it.value()});
+  return out;
 }
 
 bool IsPlainName(const std::string& name, std::size_t max_length) {

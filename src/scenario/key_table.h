@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "scenario/scenario.h"
+
 namespace fb {
 
 struct KeyDoc {
@@ -43,6 +45,11 @@ class KeyTableReader {
   const nlohmann::json& List(const nlohmann::json& j, const std::string& ptr) const;
   std::string OneOf(const nlohmann::json& j, const std::string& ptr,
                     const std::vector<std::string>& allowed) const;
+  std::vector<std::string> Strings(const nlohmann::json& j, const std::string& ptr) const;
+  // A file named relative to the source's folder (or absolute), resolved; it must exist.
+  std::string ExistingFile(const nlohmann::json& j, const std::string& ptr) const;
+  // An object of JSON pointer → value (a file's `set`), each pointer checked.
+  std::vector<Override> Overrides(const nlohmann::json& j, const std::string& ptr) const;
 
  private:
   std::string source_;

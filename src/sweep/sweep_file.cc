@@ -1,10 +1,8 @@
 #include "sweep/sweep_file.h"
 
-#include <filesystem>
 #include <limits>
 #include <set>
 
-#include "core/errors.h"
 #include "scenario/json_strict.h"
 #include "scenario/key_table.h"
 
@@ -172,7 +170,6 @@ Axis LoadAxis(const KeyTableReader& cx, const json& j, const std::string& ptr) {
 }  // namespace
 
 SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
-  namespace fs = std::filesystem;
   const KeyTableReader cx(source, Keys());
   cx.CheckKeys(doc, "", "");
   SweepSpec s;
@@ -187,7 +184,6 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
 
   const json& bases = cx.List(doc["base"], "/base");
   if (bases.empty()) cx.Fail("/base", "needs at least one base scenario");
-  const fs::path dir = fs::path(source).parent_path();
   for (size_t i = 0; i < bases.size(); ++i) {
     const std::string bp = "/base/" + std::to_string(i);
     cx.CheckKeys(bases[i], "base[]", bp);
@@ -195,25 +191,15 @@ SweepSpec LoadSweepJson(const json& doc, const std::string& source) {
     if (bases[i].contains("file") == bases[i].contains("scenario"))
       cx.Fail(bp, "needs exactly one of file, scenario");
     if (bases[i].contains("file")) {
-      const fs::path f = cx.String(bases[i]["file"], bp + "/file");
-      b.file = (f.is_absolute() ? f : dir / f).lexically_normal().string();
-      if (!fs::is_regular_file(b.file)) cx.Fail(bp + "/file", "no such file: " + b.file);
+      b.file = cx.ExistingFile(bases[i]["file"], bp + "/file");
     } else {
       if (!bases[i]["scenario"].is_object()) cx.Fail(bp + "/scenario", "expected an object");
       b.inline_scenario = bases[i]["scenario"];
     }
-    if (bases[i].contains("only"))
-      for (const json& p : cx.List(bases[i]["only"], bp + "/only"))
-        b.only.push_back(cx.String(p, bp + "/only"));
+    if (bases[i].contains("only")) b.only = cx.Strings(bases[i]["only"], bp + "/only");
     s.bases.push_back(std::move(b));
   }
-  if (doc.contains("set")) {
-    if (!doc["set"].is_object()) cx.Fail("/set", "expected an object of pointer: value");
-    for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
-      const std::string p = "/set/" + PointerToken(it.key());
-      s.set.push_back({cx.Pointer(json(it.key()), p), it.value()});
-    }
-  }
+  if (doc.contains("set")) s.set = cx.Overrides(doc["set"], "/set");
   std::set<std::string> axis_names;
   if (doc.contains("axes")) {
     const json& axes = cx.List(doc["axes"], "/axes");

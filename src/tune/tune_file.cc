@@ -1,9 +1,7 @@
 #include "tune/tune_file.h"
 
-#include <filesystem>
 #include <set>
 
-#include "core/errors.h"
 #include "scenario/json_strict.h"
 #include "scenario/key_table.h"
 
@@ -75,20 +73,14 @@ const std::vector<KeyDoc>& Keys() {
 }
 
 std::vector<TuneRuns> LoadRuns(const KeyTableReader& cx, const json& j, const std::string& ptr) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(cx.source()).parent_path();
   std::vector<TuneRuns> out;
   const json& l = cx.List(j, ptr);
   for (size_t i = 0; i < l.size(); ++i) {
     const std::string rp = ptr + "/" + std::to_string(i);
     cx.CheckKeys(l[i], "runs[]", rp);
     TuneRuns r;
-    const fs::path f = cx.String(l[i]["file"], rp + "/file");
-    r.file = (f.is_absolute() ? f : dir / f).lexically_normal().string();
-    if (!fs::is_regular_file(r.file)) cx.Fail(rp + "/file", "no such file: " + r.file);
-    if (l[i].contains("only"))
-      for (const json& p : cx.List(l[i]["only"], rp + "/only"))
-        r.only.push_back(cx.String(p, rp + "/only"));
+    r.file = cx.ExistingFile(l[i]["file"], rp + "/file");
+    if (l[i].contains("only")) r.only = cx.Strings(l[i]["only"], rp + "/only");
     out.push_back(std::move(r));
   }
   return out;
@@ -119,13 +111,7 @@ TuneSpec LoadTuneJson(const json& doc, const std::string& source) {
   s.training = LoadRuns(cx, doc["training"], "/training");
   if (s.training.empty()) cx.Fail("/training", "needs at least one scenario file");
   if (doc.contains("validation")) s.validation = LoadRuns(cx, doc["validation"], "/validation");
-  if (doc.contains("set")) {
-    if (!doc["set"].is_object()) cx.Fail("/set", "expected an object of pointer: value");
-    for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
-      const std::string p = "/set/" + PointerToken(it.key());
-      s.set.push_back({cx.Pointer(json(it.key()), p), it.value()});
-    }
-  }
+  if (doc.contains("set")) s.set = cx.Overrides(doc["set"], "/set");
 
   const json& ps = cx.List(doc["parameters"], "/parameters");
   if (ps.empty() || ps.size() > 4) cx.Fail("/parameters", "expected 1 to 4 parameters");
