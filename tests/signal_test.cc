@@ -16,44 +16,46 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// A 50 s run on the tape takes seconds of wall time; the signal comes after 1.5 s. timeout
-// sends it to forcebench and then to its process group, which holds forcebench: one request
-// delivered twice, which must still stop the run with its one line.
-test::CliResult RunAndSignal(const std::string& signal, const std::string& out) {
-  return test::RunCli("run scenarios/paper-exp/clamped.json --only '*-hi' -q --out '" + out + "'",
-                      "timeout --preserve-status -s " + signal + " 1.5");
+// Two 50 s runs on the tape (each seconds of wall time); the signal comes once the first is
+// complete, so during the second. It goes to forcebench and then to its process group, which
+// holds forcebench, as timeout and a terminal send it: one request delivered twice, which must
+// still stop the run with its one line.
+test::CliResult RunAndSignal(int signal, const std::string& out) {
+  test::BackgroundCli run(
+      "run scenarios/paper-exp/clamped.json --only '*-hi' --only '*-pi' -q "
+      "--out '" +
+      out + "'");
+  EXPECT_TRUE(run.WaitFor([&] { return fs::exists(out + "/exp-clamped-hi/metrics.json"); }))
+      << "the first run did not complete";
+  kill(run.pid(), signal);
+  kill(-run.pid(), signal);
+  return run.Wait();
 }
 
 TEST(Signals, TermStopsTheRunWithOneLineAndNoResult) {
   const std::string out = test::TempDir("sigterm");
-  const test::CliResult r = RunAndSignal("TERM", out);
+  const test::CliResult r = RunAndSignal(SIGTERM, out);
   EXPECT_EQ(r.exit_code, 143) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("forcebench: interrupted by SIGTERM during run exp-clamped-hi"),
+  EXPECT_NE(r.err.find("forcebench: interrupted by SIGTERM during run exp-clamped-pi"),
             std::string::npos)
       << r.err;
-  EXPECT_FALSE(fs::exists(out + "/exp-clamped-hi/metrics.json"));
+  EXPECT_TRUE(fs::exists(out + "/exp-clamped-hi/metrics.json"));
+  EXPECT_FALSE(fs::exists(out + "/exp-clamped-pi/metrics.json"));
   fs::remove_all(out);
 }
 
 TEST(Signals, IntStopsTheRunWithExit130) {
   const std::string out = test::TempDir("sigint");
-  const test::CliResult r = RunAndSignal("INT", out);
+  const test::CliResult r = RunAndSignal(SIGINT, out);
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out + "/exp-clamped-hi/metrics.json"));
+  EXPECT_NE(r.err.find("interrupted by SIGINT during run exp-clamped-pi"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out + "/exp-clamped-pi/metrics.json"));
   fs::remove_all(out);
 }
 
-// A sweep of 6 tape runs of 10 s (each a second or more of wall time) at -j 2, as a background
-// process: its pid, and its exit code and streams once it ends.
-struct Background {
-  std::string dir;
-  pid_t pid = 0;
-  int exit_code = -1;
-  std::string err;
-};
-
+// A sweep of 6 tape runs of 10 s (each a second or more of wall time) at -j 2.
 std::string WriteTapeSweep(const std::string& dir) {
   const json j = {
       {"schema_version", 1},
@@ -68,27 +70,8 @@ std::string WriteTapeSweep(const std::string& dir) {
   return dir + "/tape.json";
 }
 
-Background StartSweep(const std::string& sweep, const std::string& out, const std::string& tag) {
-  Background b;
-  b.dir = test::TempDir(tag);
-  const std::string cmd = "cd '" + test::SourceDir() + "' && ( sh -c 'echo $$ >\"" + b.dir +
-                          "/pid\"; exec \"" + test::CliPath() + "\" sweep \"" + sweep +
-                          "\" -j 2 -q --out \"" + out + "\"' >\"" + b.dir + "/out\" 2>\"" + b.dir +
-                          "/err\" </dev/null; echo $? >\"" + b.dir + "/rc\" ) &";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  for (int i = 0; i < 1000 && !fs::exists(b.dir + "/pid"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  b.pid = std::stoi(test::ReadFile(b.dir + "/pid"));
-  return b;
-}
-
-void Wait(Background* b) {
-  for (int i = 0; i < 60000 && !fs::exists(b->dir + "/rc"); ++i)  // at most 10 min
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  b->exit_code = std::stoi(test::ReadFile(b->dir + "/rc"));
-  b->err = test::ReadFile(b->dir + "/err");
+std::string SweepArgs(const std::string& sweep, const std::string& out) {
+  return "sweep '" + sweep + "' -j 2 -q --out '" + out + "'";
 }
 
 size_t CompleteRuns(const std::string& runs) {
@@ -106,13 +89,6 @@ size_t Entries(const std::string& dir) {
   return n;
 }
 
-// Until n tasks are complete, or the sweep has ended.
-void WaitForCompleteRuns(const Background& b, const std::string& runs, size_t n) {
-  for (int i = 0; i < 30000 && CompleteRuns(runs) < n && !fs::exists(b.dir + "/rc");
-       ++i)  // at most 5 min
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-}
-
 TEST(Signals, SweepStopsOnTermAndResumesToTheStraightSummary) {
   const std::string dir = test::TempDir("sweep-term");
   const std::string sweep = WriteTapeSweep(dir);
@@ -120,11 +96,11 @@ TEST(Signals, SweepStopsOnTermAndResumesToTheStraightSummary) {
   ASSERT_EQ(straight.exit_code, 0) << straight.err;
 
   // SIGTERM to the sweep process alone (not its workers) once one task is complete.
-  Background b = StartSweep(sweep, dir + "/stopped", "sweep-term-bg");
+  test::BackgroundCli sw(SweepArgs(sweep, dir + "/stopped"));
   const std::string runs = dir + "/stopped/tape/runs";
-  WaitForCompleteRuns(b, runs, 1);
-  ASSERT_EQ(kill(b.pid, SIGTERM), 0);
-  Wait(&b);
+  ASSERT_TRUE(sw.WaitFor([&] { return CompleteRuns(runs) >= 1; }));
+  ASSERT_EQ(kill(sw.pid(), SIGTERM), 0);
+  const test::CliResult b = sw.Wait();
   EXPECT_EQ(b.exit_code, 143) << b.err;
   EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
   EXPECT_EQ(b.err.rfind("forcebench: sweep tape interrupted by SIGTERM: ", 0), 0u) << b.err;
@@ -152,31 +128,28 @@ TEST(Signals, SweepStopsOnTermAndResumesToTheStraightSummary) {
   EXPECT_EQ(test::ReadFile(dir + "/stopped/tape/summary.csv"),
             test::ReadFile(dir + "/straight/tape/summary.csv"));
   fs::remove_all(dir);
-  fs::remove_all(b.dir);
 }
 
 TEST(Signals, SweepStopsOnIntWithExit130AndNoWorkerGoesOn) {
   const std::string dir = test::TempDir("sweep-int");
   const std::string sweep = WriteTapeSweep(dir);
-  Background b = StartSweep(sweep, dir + "/out", "sweep-int-bg");
+  test::BackgroundCli sw(SweepArgs(sweep, dir + "/out"));
   const std::string runs = dir + "/out/tape/runs";
   // Both workers running (their task folders exist), then SIGINT twice, 0.4 s apart (a repeat
   // within 0.25 s is the same request): whichever ends the sweep (the first at the workers'
   // tick boundary, the second at once, killing them), no worker goes on.
-  for (int i = 0; i < 30000 && Entries(runs) < 2 && !fs::exists(b.dir + "/rc"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(sw.WaitFor([&] { return Entries(runs) >= 2; }));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ASSERT_EQ(kill(b.pid, SIGINT), 0);
+  ASSERT_EQ(kill(sw.pid(), SIGINT), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
-  kill(b.pid, SIGINT);  // the sweep may have ended already
-  Wait(&b);
+  kill(sw.pid(), SIGINT);  // the sweep may have ended already
+  const test::CliResult b = sw.Wait();
   EXPECT_EQ(b.exit_code, 130) << b.err;
   const size_t done = CompleteRuns(runs);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   EXPECT_EQ(CompleteRuns(runs), done) << "a worker went on after the sweep ended";
   EXPECT_FALSE(fs::exists(dir + "/out/tape/summary.csv"));
   fs::remove_all(dir);
-  fs::remove_all(b.dir);
 }
 
 }  // namespace

@@ -97,17 +97,11 @@ TEST(SweepLocal, ResumeAfterSigkillGivesAByteIdenticalSummary) {
   ASSERT_EQ(straight.exit_code, 0) << straight.err;
 
   // Its own process group, so SIGKILL takes the sweep and its workers at once.
-  const std::string pidfile = dir + "/pid";
-  const std::string cmd = "cd '" + test::SourceDir() + "' && setsid '" + test::CliPath() +
-                          "' sweep '" + f + "' -j 2 -q --out '" + dir +
-                          "/resumed' >/dev/null 2>&1 </dev/null & echo $! >'" + pidfile + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  test::BackgroundCli sw("sweep '" + f + "' -j 2 -q --out '" + dir + "/resumed'");
   const std::string runs = dir + "/resumed/kill/runs";
-  for (int i = 0; i < 12000 && CompleteRuns(runs) < 3; ++i)  // at most 120 s
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  const pid_t pid = std::stoi(test::ReadFile(pidfile));
-  ASSERT_EQ(kill(-pid, SIGKILL), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_TRUE(sw.WaitFor([&] { return CompleteRuns(runs) >= 3; }));
+  ASSERT_EQ(kill(-sw.pid(), SIGKILL), 0);
+  sw.Wait();
   const size_t done = CompleteRuns(runs);
   std::printf("killed with %zu of 12 tasks complete\n", done);
   ASSERT_GE(done, 3u);

@@ -1,13 +1,17 @@
 #include "support/test_support.h"
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace fb::test {
 
@@ -55,6 +59,57 @@ CliResult RunCli(const std::string& args, const std::string& env) {
   r.out = ReadFile(dir + "/out");
   r.err = ReadFile(dir + "/err");
   std::filesystem::remove_all(dir);
+  return r;
+}
+
+BackgroundCli::BackgroundCli(const std::string& args, const std::string& env)
+    : dir_(TempDir("bg")) {
+  const std::string cmd = "cd '" + SourceDir() + "' && exec env " + env + " '" + CliPath() + "' " +
+                          args + " >'" + dir_ + "/out' 2>'" + dir_ + "/err' </dev/null";
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid_, pid_);  // also here, so the group exists before the constructor returns
+}
+
+BackgroundCli::~BackgroundCli() {
+  if (!ended_ && pid_ > 0) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  std::filesystem::remove_all(dir_);
+}
+
+bool BackgroundCli::Running() {
+  if (ended_) return false;
+  if (waitpid(pid_, &status_, WNOHANG) == pid_) ended_ = true;
+  return !ended_;
+}
+
+bool BackgroundCli::WaitFor(const std::function<bool()>& event, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!event()) {
+    if (!Running() || std::chrono::steady_clock::now() > until) return event();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+CliResult BackgroundCli::Wait(double timeout_s) {
+  WaitFor([] { return false; }, timeout_s);
+  if (Running()) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, &status_, 0);
+    ended_ = true;
+  }
+  CliResult r;
+  r.exit_code = WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+  r.out = ReadFile(dir_ + "/out");
+  r.err = ReadFile(dir_ + "/err");
   return r;
 }
 
