@@ -2,6 +2,7 @@
 // on its start, is deterministic whatever the worker count, writes a preset file that agrees
 // with tune.json, and bad tune files are refused with one line naming the file and the key.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -122,9 +123,10 @@ TEST(Tune, SameEvaluationsWithOneOrTwoWorkersAndOnARerun) {
   EXPECT_EQ(csv, test::ReadFile(dir + "/j1/two/evaluations.csv"));
 }
 
-// The tape problem at the suite's 50 s: its first batch (two tape runs) takes several seconds
-// of wall time; SIGINT comes after 2.5 s, to the tune process alone (--foreground: not its
-// process group, whose workers the pool stops itself).
+// The tape problem at the suite's 50 s (its first batch, two tape runs, takes seconds). SIGINT
+// goes to the tune process alone (not its process group, whose workers the pool stops itself)
+// once a run has started, its folder there. What is asserted holds whatever the timing: one
+// line, nothing final, and no run folder that looks complete without being so.
 TEST(Tune, SigintStopsWithOneLineAndNothingFinal) {
   const std::string dir = test::TempDir("tune-int");
   json j = json::parse(test::ReadFile(test::SourceDir() + "/scenarios/tune/tape-exp.json"));
@@ -134,18 +136,25 @@ TEST(Tune, SigintStopsWithOneLineAndNothingFinal) {
                   fs::path(r["file"].get<std::string>()).filename().string();
   j["set"] = json::object();
   const std::string f = Write(dir, "tape", j);
-  const auto r = test::RunCli("tune '" + f + "' -j 2 -q --out '" + dir + "'",
-                              "timeout --foreground --preserve-status -s INT 2.5");
+  const std::string runs = dir + "/tape-exp/runs";
+  test::BackgroundCli tune("tune '" + f + "' -j 2 -q --out '" + dir + "'");
+  ASSERT_TRUE(tune.WaitFor([&] { return fs::exists(runs) && !fs::is_empty(runs); }))
+      << "the tune ended before its first run started: " << tune.Wait().err;
+  ASSERT_EQ(kill(tune.pid(), SIGINT), 0);
+  const auto r = tune.Wait();
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("forcebench: tune tape-exp interrupted by SIGINT after 0 evaluations: no "
-                       "tune.json and no preset written"),
+  EXPECT_EQ(r.err.rfind("forcebench: tune tape-exp interrupted by SIGINT after ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" evaluations: no tune.json and no preset written; run the same command "
+                       "again (finished runs are reused)"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir + "/tape-exp/tune.json"));
   EXPECT_FALSE(fs::exists(dir + "/tape-exp/preset.json"));
-  for (const auto& e : fs::directory_iterator(dir + "/tape-exp/runs"))
-    EXPECT_FALSE(fs::exists(e.path() / "metrics.json")) << e.path();
+  for (const auto& e : fs::directory_iterator(runs))
+    if (!fs::exists(e.path() / "metrics.json")) {
+      EXPECT_FALSE(fs::exists(e.path() / "timeseries.csv")) << e.path();
+    }
   fs::remove_all(dir);
 }
 
