@@ -14,9 +14,9 @@ option(FB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(FB_BUILD_TESTS "Build the tests" ON)
 option(FB_FUZZ "Build the libFuzzer target scenario_fuzz (clang only; scripts/fuzz.sh)" OFF)
 # Each target's sources compiled in batches of 8 (one translation unit each): the heavy headers
-# (MuJoCo, Eigen, nlohmann-json, CLI11) are parsed once a batch, which roughly halves a clean
-# build. OFF compiles file by file (quicker incremental rebuilds, and it shows a file that lacks
-# an include another file of its batch brought in).
+# (MuJoCo, Eigen, nlohmann-json, CLI11) are parsed once a batch instead of once a file, which
+# makes a clean build much quicker. OFF compiles file by file (quicker incremental rebuilds, and
+# it shows a file that lacks an include another file of its batch brought in).
 option(FB_UNITY_BUILD "Compile each target's sources in batches (CMake unity build)" ON)
 set(CMAKE_UNITY_BUILD ${FB_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
@@ -71,9 +71,9 @@ if(FB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# One static library per folder of src/; dependencies point one way (STYLE.md). RECURSE takes
-# the sources of the subfolders too (plant/: one subfolder per plant, per workpiece and the
-# common MuJoCo plumbing).
+# One static library per folder of src/; dependencies point one way (docs/design/index.md).
+# RECURSE takes the sources of the subfolders too (plant/: one subfolder per plant, per workpiece
+# and the common MuJoCo plumbing).
 function(fb_module name)
   cmake_parse_arguments(ARG "RECURSE" "" "DEPS" ${ARGN})
   if(ARG_RECURSE)
@@ -116,9 +116,10 @@ target_compile_definitions(fb_scenario PRIVATE FB_PRESETS_DIR="${CMAKE_SOURCE_DI
                                               FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
 # Rendering is a module opened only when a run renders (record/render_module.h): OSMesa and its
-# libLLVM cost ~55 MB of resident memory once mapped, so nothing else links them. The module is
-# built beside the forcebench executable and installed into the library folder; it holds the
-# pure helpers it needs and calls the program's MuJoCo error guard through its Host table.
+# libLLVM cost tens of megabytes of resident memory once mapped, so nothing else links them. The
+# module is built beside the forcebench executable and installed into the library folder; it
+# holds the pure helpers it needs and calls the program's MuJoCo error guard through its Host
+# table.
 target_link_libraries(fb_record PUBLIC mujoco::mujoco ${CMAKE_DL_LIBS})
 target_compile_definitions(fb_record PRIVATE FB_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 if(FB_HAVE_RENDER)
@@ -159,7 +160,7 @@ if(FB_SANITIZE)
 endif()
 add_library(forcebench::forcebench ALIAS fb_library)
 
-# What a controller plugin links: forcebench::plugin (README "Controllers from a plugin"). The
+# What a controller plugin links: forcebench::plugin (docs/tutorials/controller.md). The
 # static control and core libraries go into the plugin, their symbols hidden, so the plugin
 # depends on no symbol of the forcebench binary that loads it.
 add_library(fb_plugin INTERFACE)

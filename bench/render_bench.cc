@@ -1,5 +1,5 @@
-// Rendering and PNG-encoding speed (issue 4: target >= 20 frames/s end to end at 640x480) and
-// what key frames cost a suite (issue 13):
+// Rendering and PNG-encoding speed (target: >= 20 frames/s end to end at 640x480) and what key
+// frames cost a suite:
 //   build/bench/render_bench --benchmark_filter=KeyFramesCost
 //   build/bench/render_bench                       all benchmarks
 //   build/bench/render_bench --benchmark_filter=EndToEnd
@@ -184,7 +184,7 @@ void BM_EndToEnd(benchmark::State& state) {
 }
 BENCHMARK(BM_EndToEnd)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
 
-// What key frames add to a suite's wall time (issue 13; target <= 10 % on the tape suite):
+// What key frames add to a suite's wall time (target: <= 10 % on the tape suite):
 // each run of the suite with key frames off and on, interleaved (the order alternating per
 // round), Prepare + Simulate + WriteResult each. Counters: the suite's wall seconds off and on,
 // key_frames_pct = on/off - 1 (min and median over rounds), and the same from process CPU time

@@ -1,4 +1,4 @@
-// The local sweep backend's scaling and its own cost per task (issue 9):
+// The local sweep backend's scaling and its own cost per task:
 //   build/bench/sweep_bench
 // BM_SweepScaling runs the same 16 paper-sim slider tasks (AHI on the plane, 5 s each, σ on
 // 16 points) in this process (Prepare, Simulate, WriteResult: what `forcebench run` does),

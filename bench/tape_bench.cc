@@ -1,21 +1,21 @@
-// What the tape's discretisation and step cost (issue 11, item 2):
+// What the tape's discretisation and step cost:
 //   build/bench/tape_bench [--benchmark_filter=clamped]
 // Each round simulates the paper's experiment run exp-<support>-dahi-exp (the arm on the tape,
 // 4 s: 2 s of contact, 2 s of tracking, the stage moving from 1 s) once per variant, in a
 // rotating order, through Prepare and Simulate: what `forcebench run` does short of writing
 // files. The variants:
-//   uniform40   hinge_weights uniform, N = 40, 0.5 ms step, contact 2 ms, no command delay (the
-//               former model and loop, the reference; its far clamp is today's)
-//   gregory40   gregory, N = 40, 0.5 ms, contact 3 ms, no delay (the shipped tape at the former
-//               step and loop)
+//   uniform40   hinge_weights uniform, N = 40, 0.5 ms step, contact 2 ms, no command delay: the
+//               plain Hencky chain, the reference the other variants are divided by
+//   gregory40   gregory, N = 40, 0.5 ms, contact 3 ms, no delay: the shipped tape at the
+//               simulation suites' step and loop
 //   shipped     gregory, N = 40, 1 ms, contact 3 ms, 1 ms command delay: the paper-exp suite as
 //               shipped
-//   simpson24   simpson, N = 24, armature 6e-5, 0.5 ms, contact 3 ms, no delay (the beam cases
-//               at a smaller N; the tracking ripple grows, see the README)
+//   simpson24   simpson, N = 24, armature 6e-5, 0.5 ms, contact 3 ms, no delay: the beam cases
+//               at a smaller N, with a larger tracking ripple
 // Counters: <variant>_cpu_ms_per_sim_s, the median over the rounds of this thread's CPU time
 // per simulated second, and <variant>_over_uniform40_min / _median, the ratio of each round.
 // CPU time of the calling thread, so a busy machine disturbs the ratios little; for
-// instruction counts run `forcebench bench` under valgrind --tool=callgrind (see the README).
+// instruction counts run `forcebench bench` under valgrind --tool=callgrind.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-<!-- forcebench 2-DOF planar arm (SPEC §4): two hinges about y, 0.4 m links, a flange, a 3-axis
+<!-- forcebench 2-DOF planar arm: two hinges about y, 0.4 m links, a flange, a 3-axis
      force sensor and a roller below it. The workpiece is not in this file: ArmPlant pastes a
      workpiece fragment (spring plate, steel tape) into the sections below and writes the
      scenario's masses, friction, timestep and integrator at load time.

@@ -12,8 +12,9 @@
 
   <visual>
     <global offwidth="1280" offheight="960"/>
-    <!-- Off-screen frames (forcebench run --frames) render on llvmpipe, a software GL: no
-         multisampling halves the time per frame (bench/render_bench BM_RenderFrame). -->
+    <!-- Off-screen frames (forcebench run --frames) render on llvmpipe, a software GL:
+         multisampling is off, it takes a large part of the time per frame (bench/render_bench
+         BM_RenderFrame). -->
     <quality shadowsize="0" offsamples="0"/>
     <!-- Contact force arrows: length force * map.force / meanmass (30 N -> about 8 cm), widths
          in units of meansize; colours that stand out from the plate. -->

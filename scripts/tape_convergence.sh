@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Prints the steel tape's convergence study (SPEC §4): stiffness and frequency error against beam
+# Prints the steel tape's convergence study: stiffness and frequency error against beam
 # theory, and wall-clock cost per simulated second, for N = 10 ... 80 segments, as a markdown
 # table. Builds tape_beam_test into build-tape/ (or $BUILD_DIR) and runs its disabled case.
 set -euo pipefail

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# A measurement for the tape's cost (README "The tape's cost", under Performance), not part of
-# forcebench: the clamped-clamped tape in four kinematic trees, with a capsule pressing
+# A probe of what the tape's kinematic tree costs, not part of forcebench: the clamped-clamped
+# tape in four kinematic trees, with a capsule pressing
 # 3 N at midspan (gravity off), simulated by plain MuJoCo.
 #   chain:  one chain from the near clamp's hinge to a far end cap welded to the world on an
-#           axial slide (the far clamp before README "The tape's cost");
+#           axial slide (six constraint rows and two degrees of freedom at the far end, where
+#           the shipped clamp has two rows and one);
 #   mid:    rooted at midspan (slide x, slide z, hinge y to the world), two branches of N/2
 #           segments, each ending in a welded end cap (the near one axially fixed);
 #   chaint: the chain with the shipped far clamp: a light cap on the clamp's hinge whose angle

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's experiment claims, searched (README, "The paper's experiments"): tunes DAHI exp
+# The paper's experiment claims, searched (docs/paper/experiment.md): tunes DAHI exp
 # and recip on the steel tape with forcebench tune (scenarios/tune/tape-*.json: trained on the
 # clamped and elastic supports, validated on the moving one) and writes the results as the
 # preset files scenarios/presets/tape-tuned-dahi-{exp,recip}.preset.json (preset "tape-tuned");

@@ -10,9 +10,9 @@
 //   fb::WriteResult(runs[0], r, "results");           // results/<name>/, metrics.json last
 //
 // Link forcebench::forcebench (find_package(forcebench) after cmake --install). Different runs
-// may be prepared and simulated on different threads at once. Units: SI, as SPEC §2 states;
-// every error a user can cause is an fb::InputError whose message names the file and the JSON
-// pointer.
+// may be prepared and simulated on different threads at once. Units: SI, as the keys say
+// (docs/design/conventions.md); every error a user can cause is an fb::InputError whose message
+// names the file and the JSON pointer.
 #pragma once
 
 #include "control/plugin_loader.h"  // LoadPlugins: controllers from plugins (.so)

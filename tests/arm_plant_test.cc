@@ -118,12 +118,11 @@ StepResponse StepDownInZ(const std::string& gains) {
   return r;
 }
 
-// Stated settling time: within 2 % of a 10 mm z step, for good, in under 40 ms (measured 28 ms
-// per_joint, 24 ms inertia_matrix). The step arrives as a 4 ms ramp at 2.5 m/s with velocity
-// feed-forward, so it overshoots by about 13-15 % (bounded at 20 %), as the slider's servo does
-// (15 %, 25 ms for the same step on the linear slider). The per-joint servos' different speeds
-// move x by up to 1 mm on the way (measured 0.67 mm), the inertia-matrix gains by 0.15 mm.
-// Both end within 0.1 mm (Coulomb friction's dead band).
+// Stated settling time: within 2 % of a 10 mm z step, for good, in under 40 ms. The step arrives
+// as a 4 ms ramp at 2.5 m/s with velocity feed-forward, so it overshoots (bounded at 20 %), as
+// the slider's servo does for the same step. The per-joint servos' different speeds move x by
+// up to 1 mm on the way, the inertia-matrix gains by up to 0.15 mm. Both end within 0.1 mm
+// (Coulomb friction's dead band).
 TEST_F(ArmPlantTest, ServoSettlesAfterAStepInZ) {
   const StepResponse pj = StepDownInZ("per_joint");
   EXPECT_LT(pj.settle_s, 0.040);
@@ -303,8 +302,7 @@ TEST_F(ArmPlantTest, TheTapeFragmentPastesIntoTheArmModel) {
 }
 
 // Halving the physics timestep (0.5 ms -> 0.25 ms) changes the headline metrics by less than
-// the stated tolerance: overshoot by < 0.5 percentage point (measured <= 0.12), tracking RMSE by
-// < 2 % + 0.001 N (measured <= 0.6 %).
+// the stated tolerance: overshoot by < 0.5 percentage point, tracking RMSE by < 2 % + 0.001 N.
 TEST_F(ArmPlantTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
   for (const char* surface : {"plane", "sine"}) {
     const std::string file = std::string("scenarios/arm-sim/") + surface + ".json";

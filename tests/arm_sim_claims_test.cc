@@ -1,4 +1,4 @@
-// The paper's simulation claims (SPEC §10, claims 1-5) on the arm suite scenarios/arm-sim/,
+// The paper's simulation claims 1-5 on the arm suite scenarios/arm-sim/,
 // with the slider suite's bounds, and the arm's numbers against the slider's, stated as data in
 // scenarios/arm-sim/claims.json. Both suites are simulated once (ctest runs this binary as one
 // test).

@@ -23,7 +23,7 @@ namespace {
 
 class ArmTapeTest : public test::MujocoTest {};
 
-constexpr double kStiffnessTolerance = 0.02;  // SPEC §4 validation
+constexpr double kStiffnessTolerance = 0.02;  // relative, against beam theory
 
 void ExpectNoMujocoWarnings(const mjData* d) {
   const std::vector<std::string> w = TakeMujocoWarnings();
@@ -229,10 +229,10 @@ TEST_F(ArmTapeTest, FarClampTimeConstantIsCheckedOnlyWhereTheTapeIsClamped) {
   }
 }
 
-// SPEC §11 for the tape: the paper-exp suite's 1 ms step against 0.5 ms, over the contact phase
-// and 5 s of tracking, for the runs the step could move most (HI, AHI with the larger σ, DAHI).
-// Tolerances: overshoot within 0.5 percentage point (measured <= 0.05 on these runs, <= 0.2 on
-// the whole 50 s suite), tracking RMSE within 3 % + 0.0005 N (measured <= 1.0 %).
+// The timestep check for the tape: the paper-exp suite's 1 ms step against 0.5 ms, over the
+// contact phase and 5 s of tracking, for the runs the step could move most (HI, AHI with the
+// larger σ, DAHI). Tolerances: overshoot within 0.5 percentage point, tracking RMSE within
+// 3 % + 0.0005 N.
 TEST_F(ArmTapeTest, HalvingTheTimestepKeepsTheHeadlineMetrics) {
   const std::vector<std::string> shorter = {"/task/duration_s=25"};
   std::vector<std::string> finer = shorter;

@@ -1,4 +1,4 @@
-// Bad input at the program's boundary, end to end through the CLI (SPEC §9): whatever the
+// Bad input at the program's boundary, end to end through the CLI: whatever the
 // input, forcebench ends with exit 2 and exactly one line on stderr that names the place (the
 // file and JSON pointer, or the argument), and writes nothing that looks like a result.
 // Families: numbers a double cannot hold, text that is not UTF-8, nesting too deep, paths that
@@ -532,7 +532,7 @@ std::vector<Case> Cases() {
   cli_case("set_bad_pointer", "validate {dir}/case.json --set '/task/~2=3'",
            "--set /task/~2: not a JSON pointer");
 
-  // Limits checked before the first run (README, "Limits"): a series that cannot be held in
+  // Limits checked before the first run (Prepare's estimate): a series that cannot be held in
   // memory is refused by validate and run alike, with the estimate; what would not fit on the
   // output folder's file system is refused by run, before anything is written.
   const std::string long_fast = "\"duration_s\": 36000, \"tracking_start_s\": 1";
@@ -861,7 +861,8 @@ TEST(BadInputOutput, FullStdoutFails) {
   fs::remove_all(dir);
 }
 
-// What used to be refused with a wrong message, or ignored, now does what the file would do.
+// Values the loader takes as the file means them: -0 is a seed of 0, --set renames a variant, a
+// folder named *.json is a folder.
 TEST(BadInputOutput, MinusZeroSeedIsZero) {
   const std::string dir = test::TempDir("seed");
   test::WriteFile(dir + "/v.json", WithTop("\"seed\": -0"));

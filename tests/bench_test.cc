@@ -93,8 +93,8 @@ TEST(StepLoop, ReusingTheForwardPassAtTkChangesNoBit) {
 }
 
 // A command delay is physics, not bookkeeping: half a millisecond moves every run on the
-// slider's stiff plate, the impact most (measured: DAHI exp's overshoot by 0.61 points, RMSE by
-// at most 0.7 %), here held within 1 point and 2 % + 0.1 mN.
+// slider's stiff plate, the impact most, here held within 1 point of overshoot and 2 % + 0.1 mN
+// of RMSE.
 TEST(StepLoop, AOneStepCommandDelayMovesThePlaneRunsLittle) {
   const auto at_once = test::RunAll(test::Load("scenarios/paper-sim/plane.json"));
   const auto delayed = test::RunAll(

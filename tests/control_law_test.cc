@@ -1,4 +1,4 @@
-// Control laws against the analytic spring plant (SPEC §11, paper eq. 9, 22, 29, 42).
+// Control laws against the analytic spring plant (paper eq. 9, 22, 29, 42).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -79,7 +79,7 @@ TEST(ControlLaw, HiReachesDesiredForceOnStaticSurface) {
   EXPECT_NEAR(err, 0.0, 1e-6);
 }
 
-// Too little force drives e down, so the tool presses harder (SPEC §3 sign check).
+// Too little force drives e down, so the tool presses harder (the sign convention).
 TEST(ControlLaw, TooLittleForceMovesTheToolDown) {
   auto hi = Make("hi", Values("hi"));
   ControlInput in;

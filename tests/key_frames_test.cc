@@ -1,4 +1,4 @@
-// Key frames (issue 13): the moments are the ticks of the metrics (the peak-force tick holds
+// Key frames: the moments are the ticks of the metrics (the peak-force tick holds
 // peak_force_N, ...); the frames are rendered from saved states, are not blank and show the tool
 // and the workpiece; the series are byte-identical with key frames on and off; they can be
 // turned off, stale ones are removed, and sweeps leave them off unless asked.

@@ -1,4 +1,4 @@
-// Metric functions on synthetic series with known answers (SPEC §7).
+// Metric functions on synthetic series with known answers.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// model.xml is the model as simulated (SPEC §8): compiled again by plain MuJoCo it equals the
+// model.xml is the model as simulated: compiled again by plain MuJoCo it equals the
 // plant's model bit for bit, and the plant's own servo and workpiece code, driven on that
 // compile by a run's recorded commands, reproduces the run's f_true_N exactly (tolerance 0).
 #include <gtest/gtest.h>
@@ -95,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(EachPlant, ModelXml, ::testing::ValuesIn(kCases),
                          });
 
 // The replay is sensitive: the slider's model with the plate's mass of models/slider.xml
-// (0.5 kg, what model.xml used to say) instead of the scenario's does not reproduce the run.
+// (0.5 kg) instead of the scenario's does not reproduce the run.
 TEST(ModelXmlReplay, AModelWithAnotherPlateMassDoesNotReproduceTheRun) {
   const Scenario s = test::Load(kCases[0].file, kCases[0].sets, {"*-dahi-exp"})[0];
   RunOptions opt;

@@ -1,5 +1,5 @@
 // MuJoCo 2.2.2's handlers: errors come back as values, divergence warnings are counted, bad
-// models are clear input errors (STYLE.md, MuJoCo facts).
+// models are clear input errors.
 #include "plant/mujoco/mujoco_guard.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The paper's simulation claims (SPEC §10, claims 1-5) on the slider suite scenarios/paper-sim/,
+// The paper's simulation claims 1-5 on the slider suite scenarios/paper-sim/,
 // stated as data in scenarios/paper-sim/claims.json and evaluated by the regression gate. The
 // suite is simulated once (ctest runs this binary as one test).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The paper's experiment claims (SPEC §10, paper §V) on the suite scenarios/paper-exp/: the arm
+// The paper's experiment claims (paper §V) on the suite scenarios/paper-exp/: the arm
 // on the steel tape, clamped / elastic / moving elastic, f_d = 3 N, preset paper-exp, stated as
 // data in scenarios/paper-exp/claims.json.
 //

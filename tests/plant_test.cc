@@ -1,5 +1,5 @@
 // The slider plant in MuJoCo: measured stiffness against k_e, timestep convergence, no MuJoCo
-// warnings (SPEC §4, §11).
+// warnings.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Preset files (scenario/preset_file.h): the shipped files give exactly the values the suites
-// were built with, scaled presets follow the task, user presets are found by path and by name,
+// Preset files (scenario/preset_file.h): the shipped files give exactly the values their
+// derivations state, scaled presets follow the task, user presets are found by path and by name,
 // and scenario discovery never takes a preset file for a scenario. Bad preset files are in
 // bad_input_test.cc.
 #include "scenario/preset_file.h"
@@ -37,7 +37,7 @@ std::string With(std::string s, const std::string& from, const std::string& to) 
   return s;
 }
 
-// The suites' values, bit for bit: the numbers of the table the files replaced.
+// The suites' values, bit for bit: the numbers the derivations give.
 TEST(PresetFiles, ShippedValuesAtThePapersPoints) {
   const auto sim = test::Load("scenarios/paper-sim/plane.json", {}, {"*-dahi-*"});
   ASSERT_EQ(sim.size(), 2u);

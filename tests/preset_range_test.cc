@@ -1,9 +1,9 @@
 // The paper's simulation claims 1-5 (scenarios/paper-sim/claims.json) over a grid of operating
-// points, with the scaled presets (issue 12): f_d 10-60 N, mean plate stiffness 2000-10 000 N/m
-// (the ripple kept at 5 % of it), b_d 100-400 N s/m, every other value the suite's. Each point
-// is one test (ctest runs them in parallel) that runs the 15 runs of the suite and prints its
-// numbers. A claim is asserted wherever the README states that it holds; where it states that it
-// does not, the claim's result is printed with the reason, not asserted.
+// points, with the scaled presets: f_d 10-60 N, mean plate stiffness 2000-10 000 N/m (the
+// ripple kept at 5 % of it), b_d 100-400 N s/m, every other value the suite's. Each point is one
+// test (ctest runs them in parallel) that runs the 15 runs of the suite and prints its numbers.
+// A claim is asserted wherever the dimensionless groups below say that it holds (NotStated);
+// where they say that it does not, the claim's result is printed with the reason, not asserted.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,7 +36,7 @@ double ImpactGroup(const Point& p) { return std::sqrt(p.k_e * kToolMass) / p.b_d
 
 bool Starts(const std::string& id, const char* prefix) { return id.rfind(prefix, 0) == 0; }
 
-// "" when the README states that claim `id` holds at p; else why it does not.
+// "" when claim `id` is stated to hold at p; else why it is not.
 std::string NotStated(const Point& p, const std::string& id) {
   if (ImpactGroup(p) >= 1.0 && (Starts(id, "1-") || Starts(id, "2-")))
     return "impact: sqrt(k_e m)/b_d = " + NumberText(ImpactGroup(p), 3) + " >= 1";

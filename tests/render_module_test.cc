@@ -1,4 +1,4 @@
-// The rendering module (issue 11): a run without frames or key frames never maps it (nor
+// The rendering module: a run without frames or key frames never maps it (nor
 // OSMesa); a module that is missing or cannot be opened gives one clear message: key frames
 // "unavailable" with the reason, frames asked for an input error (exit 2), --version
 // "rendering: none (why)". ctest runs each case in its own process, so "not yet opened" holds

@@ -1,4 +1,4 @@
-// Off-screen frames (issue 4): rendering never changes the simulation; frames are not blank,
+// Off-screen frames: rendering never changes the simulation; frames are not blank,
 // show the tool and the workpiece, and are the same bytes twice; bad settings fail by message;
 // a build without OSMesa says why it cannot render.
 #include <gtest/gtest.h>

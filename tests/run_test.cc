@@ -1,4 +1,4 @@
-// Whole runs through the CLI: the result folder, determinism, divergence (SPEC §2, §5, §8).
+// Whole runs through the CLI: the result folder, determinism, divergence.
 #include <gtest/gtest.h>
 
 #include <filesystem>

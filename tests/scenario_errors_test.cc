@@ -1,5 +1,5 @@
 // Bad input, end to end through the CLI: each malformed scenario exits 2 with one clear
-// message naming the file, the JSON path and the allowed range (SPEC §6, §9).
+// message naming the file, the JSON path and the allowed range.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,4 +1,4 @@
-// The sensor model chain: bias, Gaussian noise, low-pass, quantisation, delay (SPEC §5).
+// The sensor model chain: bias, Gaussian noise, low-pass, quantisation, delay.
 #include "sensing/sensor_model.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// timeseries.csv streamed through a bounded buffer (issue 11): the same bytes as the series'
+// timeseries.csv streamed through a bounded buffer: the same bytes as the series'
 // whole CSV text, a run's file equal to its series, and a write that fails half-way leaves no
 // file under the finished name (and no temporary one).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The stability verdict (SPEC §7): the criterion on synthetic series with known answers, then
+// The stability verdict: the criterion on synthetic series with known answers, then
 // on the slider with AHI at σ below, at and beyond the eq. 42 bound.
 #include "metrics/stability.h"
 

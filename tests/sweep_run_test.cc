@@ -1,4 +1,4 @@
-// The local backend (SPEC §12): the summary is the same for -j 1 and -j 2 and equals the
+// The local backend: the summary is the same for -j 1 and -j 2 and equals the
 // runs' own metrics; a sweep killed with SIGKILL and resumed ends with a byte-identical
 // summary; a task that diverges or crashes is recorded and the others complete.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The Slurm backend against a real Slurm (SPEC §12): scripts/slurm_local.sh brings up munged,
+// The Slurm backend against a real Slurm: scripts/slurm_local.sh brings up munged,
 // slurmctld and slurmd on this machine; an 8-task sweep goes through sbatch as a job array
 // with a dependent collect job, and its summary must be byte-identical to the local
 // backend's. If Slurm cannot start, the test fails and prints the daemons' logs.

@@ -63,8 +63,8 @@ TEST(SweepStudies, SigmaMapReduced) {
 }
 
 TEST(SweepStudies, DahiMapReducedReproducesThePresets) {
-  // α = 20 (recip) and 0.2 (exp) with β = 0.03 are the paper-sim presets: the README's
-  // suite table (overshoot 6.44 and 6.79 %, plane RMSE 0.0178 N) within its printed digits.
+  // α = 20 (recip) and 0.2 (exp) with β = 0.03 are the paper-sim presets: the suite's own runs
+  // of them (overshoot 6.44 and 6.79 %, plane RMSE 0.0178 N) within those digits.
   const json s = RunReduced("dahi-map", {{"alpha", {0.2, 20}}, {"beta", {0.03}}});
   ASSERT_EQ(s["tasks"].size(), 8u);
   const json& recip = Row(s, "sim-slider-plane-dahi-recip_alpha20_beta0.03")["metrics"];

@@ -1,4 +1,4 @@
-// The steel tape workpiece against Euler-Bernoulli beam theory (SPEC §4, §11), at the default
+// The steel tape workpiece against Euler-Bernoulli beam theory, at the default
 // discretisation: static stiffness within 2 % for five load cases and along the roller's path,
 // the first bending frequency within 5 %, the self-weight sag, the stage, the roller contact,
 // the hinge weights as a quadrature rule and the parameter table.
@@ -30,7 +30,7 @@ class TapeBeamTest : public test::MujocoTest {};
 class TapeModelTest : public test::MujocoTest {};
 class TapeConvergence : public test::MujocoTest {};
 
-constexpr double kStiffnessTolerance = 0.02;  // SPEC §4 validation
+constexpr double kStiffnessTolerance = 0.02;  // relative, against beam theory
 constexpr double kFrequencyTolerance = 0.05;
 constexpr double kGravity_m_per_s2 = 9.81;
 

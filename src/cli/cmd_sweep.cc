@@ -1,5 +1,5 @@
 // forcebench sweep SWEEP : expand a sweep file into tasks and run them on a local pool of
-// worker processes or as a Slurm job array; summarise (SPEC §12). The logic is in src/sweep/.
+// worker processes or as a Slurm job array; summarise. The logic is in src/sweep/.
 #include <unistd.h>
 
 #include <climits>

@@ -1,8 +1,8 @@
 // forcebench: a benchmark harness for robot contact force-tracking controllers.
 //
 // This is the boundary of the program: every exception ends here as one line on stderr and an
-// exit code (SPEC §9): 2 for bad input or an environment that cannot work (a missing model, a
-// full disk, no memory), 1 for an internal error, worded as such.
+// exit code (docs/reference/exit-codes.md): 2 for bad input or an environment that cannot work (a
+// missing model, a full disk, no memory), 1 for an internal error, worded as such.
 #include <mujoco/mujoco.h>
 
 #include <cerrno>

@@ -127,7 +127,8 @@ void NonFiniteInputHolds(const ControllerEntry& e, const ContractOptions& o) {
     throw Failed{"no recovery on good input after a non-finite one"};
 }
 
-// SPEC §3 sign check: with the force missing, the command moves below the reference.
+// The sign convention (docs/design/conventions.md): with the force missing, the command moves
+// below the reference, so the tool presses harder.
 void TooLittleForcePressesDown(const ControllerEntry& e, const ContractOptions& o) {
   const auto c = Make(e, o.period_s);
   c->Reset();

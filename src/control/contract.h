@@ -1,8 +1,9 @@
-// The controller contract (SPEC §3), one set of checks for every controller, built in or from
-// a plugin: tests/controller_contract_test.cc and `forcebench check-controller` both run it.
-// Builds from its declared defaults, reset gives identical outputs (determinism), finite in ->
-// finite out, a non-finite input holds the last command and flags it, nothing throws, the sign
-// convention holds, and Update() allocates nothing (where the caller can count allocations).
+// The controller contract (docs/concepts/controllers.md), one set of checks for every controller,
+// built in or from a plugin: tests/controller_contract_test.cc and `forcebench check-controller`
+// both run it. Builds from its declared defaults, reset gives identical outputs (determinism),
+// finite in -> finite out, a non-finite input holds the last command and flags it, nothing throws,
+// the sign convention holds, and Update() allocates nothing (where the caller can count
+// allocations).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// The impedance law along z shared by HI, AHI and DAHI (SPEC §3, paper eq. 12-13, Fig. 7).
+// The impedance law along z shared by HI, AHI and DAHI (paper eq. 12-13, Fig. 7).
 // The three controllers differ only in how they choose the update rate sigma each tick.
 #pragma once
 

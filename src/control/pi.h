@@ -13,7 +13,7 @@
 // towards the command actually sent with time constant T_t, so it does not wind up; with
 // T_t = T it is reset to it every tick (e_k = u_k next tick unless the limit still holds).
 //
-// Tuning (README "The PI baseline"): on a contact of stiffness k behind a position servo that
+// Tuning (docs/concepts/controllers.md): on a contact of stiffness k behind a position servo that
 // reaches each command one period later, f_{k+1} ≈ k (z_s − z_d − e_k); the pure integral loop
 // is then Δf_{k+1} = (1 − λ) Δf_k with λ = k K_i T, a first-order response of time constant
 // T/λ (stable for λ < 2, for λ < 1 with one more tick of sensor delay, non-oscillating for

@@ -7,7 +7,8 @@
 //     }
 //   };
 //
-// The spec names the JSON key (carrying its unit, SPEC §2), the bounds and the description.
+// The spec names the JSON key (carrying its unit: docs/design/conventions.md), the bounds and
+// the description.
 // Loading, validation, the resolved echo, `forcebench list`, the scenario reference and the
 // typed struct all come from that one line (TableOf, FromValues below): a misspelt field is a
 // compile error, and the JSON key exists nowhere else.

@@ -8,7 +8,7 @@
 
 namespace fb {
 
-// Process exit codes of the forcebench CLI (SPEC §9).
+// Process exit codes of the forcebench CLI (docs/reference/exit-codes.md).
 enum ExitCode : int { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2 };
 
 // Bad user input: a scenario, an override, a missing file, an unwritable folder. The message

@@ -13,7 +13,7 @@ namespace fb {
 enum class ParamKind { kNumber, kInteger, kBool, kChoice, kString };
 
 struct ParamSpec {
-  std::string name;  // JSON key; carries its unit (SPEC §2), e.g. "b_d_N_s_per_m"
+  std::string name;  // JSON key; carries its unit, e.g. "b_d_N_s_per_m"
   ParamKind kind = ParamKind::kNumber;
   double default_value = 0.0;  // numbers, integers; bools as 0/1
   double min = -std::numeric_limits<double>::infinity();

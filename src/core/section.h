@@ -1,4 +1,4 @@
-// A section type: what a scenario section of one kind declares (SPEC §6). Upper layers register
+// A section type: what a scenario section of one kind declares. Upper layers register
 // their types (controllers, plants, workpieces, the sensor, metrics and outputs sections) into
 // the scenario loader as SectionTypes, so the loader depends on nothing above core.
 #pragma once
@@ -55,9 +55,9 @@ struct PresetValue {
   double number = 0.0;
   std::string choice;  // non-empty for choice parameters
 };
-// How a preset's numbers follow the task (issue 12): each value named in rules is its value in
-// `values` (derived for force_N and period_s) times a dimensionless factor of the scenario,
-// exactly 1 at the reference point.
+// How a preset's numbers follow the task (docs/reference/preset.md): each value named in rules is
+// its value in `values` (derived for force_N and period_s) times a dimensionless factor of the
+// scenario, exactly 1 at the reference point.
 struct PresetScaling {
   double force_N = 0.0;   // f_d the values were derived for; 0 = no scaling
   double period_s = 0.0;  // T the values were derived for

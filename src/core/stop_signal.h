@@ -1,4 +1,4 @@
-// SIGINT / SIGTERM as a request to stop (SPEC §9): the first one sets a flag that the
+// SIGINT / SIGTERM as a request to stop: the first one sets a flag that the
 // simulation loop reads at each tick boundary; a second ends the process at once with
 // 128 + signal, after an optional async-signal-safe hook (a sweep's pool kills its workers
 // there). A second one within 0.25 s of the first counts as the same request: `timeout` and a

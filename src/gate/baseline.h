@@ -1,5 +1,5 @@
 // Baselines: per run, its outcome and chosen metrics (JSON pointers into metrics.json), with a
-// tolerance policy, and the comparison of a run set against them (SPEC §13).
+// tolerance policy, and the comparison of a run set against them (docs/reference/baseline.md).
 //
 // A value passes when |current − baseline| ≤ abs + rel·|baseline| (numpy's isclose rule), so
 // a baseline of 0 with only a relative tolerance admits no change at all. A direction of

@@ -1,5 +1,5 @@
-// Claims files: the paper's claims (SPEC §10) as data — relations between metrics of runs
-// (gate/expr.h), each with an id, the section it comes from and its statement in words. A
+// Claims files: the paper's claims as data (docs/reference/claims.md) — relations between metrics
+// of runs (gate/expr.h), each with an id, the section it comes from and its statement in words. A
 // claim may be marked expected-to-fail with the reason: it is then evaluated and reported
 // (xfail, or XPASS when it holds after all) but never fails the check.
 //

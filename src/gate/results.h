@@ -1,5 +1,5 @@
-// Metrics documents of a set of runs, the input of the regression gate (SPEC §13). A document
-// is the content of one results/<run>/metrics.json (schema_version 1 or 2), whether read from a
+// Metrics documents of a set of runs, the input of the regression gate. A document is the
+// content of one results/<run>/metrics.json (schema_version 1 to 3), whether read from a
 // result folder or taken from an in-memory run (fb::RunResult::metrics).
 #pragma once
 
@@ -20,7 +20,7 @@ using JsonLoader = std::function<nlohmann::json(const std::string& path)>;
 // Loads run folders: each path is either a run folder (it holds metrics.json) or a folder of
 // run folders (results/), whose sub-folders without metrics.json (incomplete runs) are skipped.
 // The run's name is the document's /name. Throws InputError for a path that is neither, a
-// metrics.json whose schema_version is not 1 or 2, or two runs of the same name. folders, when
+// metrics.json whose schema_version is not 1, 2 or 3, or two runs of the same name. folders, when
 // given, receives each run's folder.
 RunSet LoadResults(const std::vector<std::string>& paths, const JsonLoader& load,
                    std::map<std::string, std::string>* folders = nullptr);

@@ -1,5 +1,5 @@
-// Metrics of one force series (SPEC §7): pure functions of the recorded samples. Times are
-// sample times t_k [s]; a sample belongs to a window [t0, t1) when t0 <= t_k < t1.
+// Metrics of one force series (docs/concepts/metrics.md): pure functions of the recorded samples.
+// Times are sample times t_k [s]; a sample belongs to a window [t0, t1) when t0 <= t_k < t1.
 #pragma once
 
 #include <cstddef>

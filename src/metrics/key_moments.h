@@ -1,4 +1,4 @@
-// The moments of a run a reader wants to see (issue 13): first contact, the peak force (the
+// The moments of a run a reader wants to see: first contact, the peak force (the
 // overshoot), the start of tracking, the largest tracking error and the end. Found online, one
 // sample at a time, so the runner can keep just the few states it will render afterwards; the
 // ticks are those of the metrics of force_metrics.h (same windows, same threshold, the first

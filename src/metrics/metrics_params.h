@@ -1,5 +1,5 @@
-// The scenario's /metrics section: the windows and thresholds of SPEC §7 and of the stability
-// verdict, declared once.
+// The scenario's /metrics section: the windows and thresholds of the metrics and of the
+// stability verdict (docs/concepts/metrics.md), declared once.
 #pragma once
 
 #include "core/config.h"

@@ -1,5 +1,5 @@
-// Stability verdict of one run (SPEC §7): a pure function of the recorded force series, so a
-// run that never settles is never mistaken for a result.
+// Stability verdict of one run (docs/concepts/metrics.md): a pure function of the recorded force
+// series, so a run that never settles is never mistaken for a result.
 //
 // "Settled" means bounded, not growing and not oscillating by itself, not "error near zero":
 // a controller following a moving surface (the sine profile, the moving tape support) keeps a
@@ -24,16 +24,16 @@
 //                averaging window was recorded (a short tracking window, or a run that ended
 //                before its tracking window did)
 //
-// The defaults, from forcebench's runs: the shipped suites' residuals stay below 0.3 % of f_d
-// (sensor noise seen through the loop), while the slider's Coulomb-friction limit cycle under
-// AHI starts at 1.5 % (σ = 0.19, 4.7 Hz) and grows to 14 % (σ = 0.8, 9 Hz); A_min = 1 % of f_d,
-// a fifth of the default settling band, sits between. detrend_s = 0.25 s passes oscillations
-// above about 2 Hz into r (fully from 4 Hz, the average's first null) and keeps the suites'
-// disturbances (sine surface 0.5 Hz, k_e 0.25 Hz, moving support 0.1 Hz) in the slow part, of
-// which r keeps under 3 %. The error envelope max|Δf| per segment and whether the end
-// segment stayed inside the settling band are reported as evidence, not judged: a tracked
-// disturbance legitimately leaves the band (HI on the sine surface) or grows along the path
-// (HI on the tape as the roller nears the moving support).
+// The defaults separate what the shipped suites show: the residual of a settled run (sensor
+// noise seen through the loop) stays well below A_min = 1 % of f_d, a fifth of the default
+// settling band, while the slider's Coulomb-friction limit cycle under AHI at a large σ lies
+// above it (docs/concepts/metrics.md). detrend_s = 0.25 s passes oscillations above about 2 Hz
+// into r (fully from 4 Hz, the average's first null) and keeps the suites' disturbances (sine
+// surface 0.5 Hz, k_e 0.25 Hz, moving support 0.1 Hz) in the slow part, of which r keeps under
+// 3 %. The error envelope max|Δf| per segment and whether the end segment stayed inside the
+// settling band are reported as evidence, not judged: a tracked disturbance legitimately leaves
+// the band (HI on the sine surface) or grows along the path (HI on the tape as the roller nears
+// the moving support).
 #pragma once
 
 #include <string>

@@ -14,7 +14,7 @@ const std::vector<SectionType>& PlantTypes() {
       SectionOf<SliderParams>("slider",
                               "the paper's §IV reference plant: a tool on a vertical slide"),
       // src/plant/arm/arm_plant.h explains the servo and the friction map.
-      SectionOf<ArmParams>("arm", "the 2-DOF planar arm of SPEC §4"),
+      SectionOf<ArmParams>("arm", "a 2-DOF planar arm pressing a roller behind a force sensor"),
   };
   return kTypes;
 }

@@ -1,4 +1,4 @@
-// Key frames of a run (issue 13): a few rendered frames at the moments of metrics/key_moments.h,
+// Key frames of a run: a few rendered frames at the moments of metrics/key_moments.h,
 // named by moment, and a contact sheet that puts them beside a strip of the force trace with the
 // moments marked. The moments are known only after the fact, so the runner keeps the MuJoCo
 // state of each candidate tick (a StateSnapshot, a few hundred bytes) and renders them when the

@@ -1,4 +1,5 @@
-// Checks of an invocation's outputs before its first run (SPEC §9): every result folder can be
+// Checks of an invocation's outputs before its first run, so that a run that cannot be written
+// fails before it costs anything: every result folder can be
 // created (or exists) and written, and each file system has room for what will be written.
 // Nothing is left behind by a check: it probes with a temporary file or folder and removes it.
 #pragma once

@@ -1,5 +1,5 @@
 // The boundary between forcebench and its rendering module, libforcebench_render.so (the OSMesa
-// code of record/render/). OSMesa and the libLLVM it pulls in take about 55 MB of resident
+// code of record/render/). OSMesa and the libLLVM it pulls in take tens of megabytes of resident
 // memory as soon as they are mapped, so the module is opened (dlopen) only when a run renders:
 // frames, a video or key frames. A run without them, such as every sweep task, never maps it.
 //

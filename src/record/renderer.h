@@ -1,4 +1,4 @@
-// Off-screen rendered frames of a run (SPEC §8 frames/, issue 4): headless OSMesa rendering of
+// Off-screen rendered frames of a run (<run>/frames/): headless OSMesa rendering of
 // the plant's MuJoCo model, PNG encoding on a worker thread, a contact sheet and an optional
 // MP4 assembled by ffmpeg. Rendering reads the simulation state and never changes it.
 //
@@ -22,7 +22,7 @@
 namespace fb {
 
 // True when this process can render: the build has rendering and its module opens (the first
-// call opens it: about 55 MB of resident memory from then on). Thread-safe.
+// call opens it, and it stays resident from then on). Thread-safe.
 bool RenderingAvailable();
 // Why it cannot, in one sentence ("" when it can), e.g. "this build has no off-screen
 // rendering (OSMesa)" or "the rendering module cannot be loaded: <file>: <loader's message>".

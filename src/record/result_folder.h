@@ -1,7 +1,7 @@
-// A run's result folder (SPEC §8). Every file is written under a temporary name unique to the
-// writer and renamed, so the folder never holds a half-written file; metrics.json is written
-// last and marks the run complete (a stale one is removed first). Several processes may write
-// the same run into one folder at once: a ResultFolder holds the folder's lock (flock on
+// A run's result folder (docs/reference/results.md). Every file is written under a temporary name
+// unique to the writer and renamed, so the folder never holds a half-written file; metrics.json is
+// written last and marks the run complete (a stale one is removed first). Several processes may
+// write the same run into one folder at once: a ResultFolder holds the folder's lock (flock on
 // .forcebench.lock) while it lives, so they take turns and the last complete result stands.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Key frames inside a run (issue 13; internal to the runner): the states kept while the run
+// Key frames inside a run (internal to the runner): the states kept while the run
 // goes, and their rendering once its metrics are known.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The task's reference signals (SPEC §5): the desired force f_d(t) and the reference x(t)
+// The task's reference signals: the desired force f_d(t) and the reference x(t)
 // along the path. Contact stage: x held at the start; tracking stage: x moves at the path speed.
 #pragma once
 

@@ -135,7 +135,7 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
   ctl["type"] = s.controller.type;
   if (!s.controller.mode.empty()) ctl["mode"] = s.controller.mode;
   ctl["preset"] = s.controller.preset;
-  // The values a scaled preset resolved to for this task (issue 12).
+  // The values a scaled preset resolved to for this task.
   if (!s.controller.scaled.empty()) {
     ordered_json sc;
     for (const ScaledPresetValue& v : s.controller.scaled)

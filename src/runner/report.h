@@ -1,6 +1,6 @@
-// metrics.json (SPEC §7) from a run's typed record. Everything but the "timing" block is a
-// deterministic function of the scenario, seed and binary, so two runs compare equal as they
-// are; "timing" holds the wall-clock figures.
+// metrics.json (docs/reference/metrics-json.md) from a run's typed record. Everything but the
+// "timing" block is a deterministic function of the scenario, seed and binary, so two runs compare
+// equal as they are; "timing" holds the wall-clock figures.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,12 +13,11 @@
 
 namespace fb {
 
-// Version of the metrics.json layout. 2: timing split from context into its own block; the
-// run's MuJoCo warnings in "mujoco_warnings"; the git revision taken at build time. 3: the
-// "key_frames" block (moments, ticks, files) and its timing.
+// Version of the metrics.json layout, raised when a block is added or moved: from 2 on the
+// "timing" and "mujoco_warnings" blocks, from 3 the "key_frames" block.
 inline constexpr int kMetricsSchemaVersion = 3;
 
-// The metric windows and thresholds of s (SPEC §7).
+// The metric windows and thresholds of s (its /metrics section).
 MetricsConfig MetricsConfigOf(const Scenario& s);
 
 // Fills r->force_true, r->force_measured, r->stability and r->telemetry from r->series.

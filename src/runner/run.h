@@ -1,6 +1,6 @@
-// One scenario run as three separate steps (SPEC §5, §8): Prepare (build and check everything,
-// throws on bad input), Simulate (the lock-step loop; its outcome is a value, never an
-// exception) and WriteResult (the result folder, metrics.json last). A sweep runner or a CI
+// One scenario run as three separate steps (docs/concepts/loop.md): Prepare (build and check
+// everything, throws on bad input), Simulate (the lock-step loop; its outcome is a value, never
+// an exception) and WriteResult (the result folder, metrics.json last). A sweep runner or a CI
 // gate calls them in one process; different runs may be prepared and simulated on different
 // threads at once (each run owns its model, data, controller and sensor).
 #pragma once
@@ -21,9 +21,13 @@
 
 namespace fb {
 
+// How a run ended: completed, diverged (MuJoCo met a bad state), invalid output (a non-finite
+// command) or interrupted (a stop request).
 enum class Outcome { kCompleted, kDiverged, kInvalidOutput, kInterrupted };
+// The outcome's name in metrics.json: "completed", "diverged", "invalid_output", "interrupted".
 const char* OutcomeName(Outcome o);
 
+// How Simulate and RunScenario run: where the result goes, pictures, progress and stopping.
 struct RunOptions {
   std::string out_dir = "results";  // the run writes <out_dir>/<scenario name>/
   bool write = true;                // false: simulate and compute metrics only
@@ -39,7 +43,8 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// What a run needs, estimated by Prepare before anything runs (SPEC §9). The series' values are
+// What a run needs, estimated by Prepare before anything runs, so that a run that cannot fit is
+// refused before anything is written. The series' values are
 // kept in memory whole (the metrics read them after the run); its CSV text is formatted into
 // timeseries.csv through a bounded buffer (Series::kCsvBufferBytes), never held whole.
 struct RunEstimate {
@@ -58,8 +63,8 @@ struct RunEstimate {
   std::string DiskDetail(bool with_frames) const;
 };
 
-// Estimates, from this project's runs (README, "Limits"): a CSV value with its separator takes
-// 8.7-11.1 bytes (14 leaves room); a 640 x 480 PNG frame 0.14-0.22 byte a pixel.
+// Estimates on the safe side of what the shipped suites write: bytes of a CSV value with its
+// separator, and bytes a pixel of a PNG frame.
 constexpr double kCsvBytesPerValue = 14.0;
 constexpr double kPngBytesPerPixel = 0.25;
 // Bytes besides the series: metrics.json, model.xml, scenario.resolved.json, run.log.
@@ -91,19 +96,19 @@ struct RunTiming {
 // The typed record of one simulated run. Every field is deterministic for a given scenario,
 // seed and binary, except timing (and the frame timing inside metrics["timing"]).
 struct RunResult {
-  std::string name;
+  std::string name;  // the scenario's run name
   Outcome outcome = Outcome::kCompleted;
-  Tick end_tick = 0;   // the last tick recorded
-  std::string reason;  // why it did not complete
-  ForceMetrics force_true;
-  ForceMetrics force_measured;
-  Stability stability;  // of the true force (SPEC §7)
-  std::vector<TelemetryStats> telemetry;
+  Tick end_tick = 0;                         // the last tick recorded
+  std::string reason;                        // why it did not complete
+  ForceMetrics force_true;                   // metrics of the true contact force
+  ForceMetrics force_measured;               // metrics of the force the sensor model reports
+  Stability stability;                       // of the true force
+  std::vector<TelemetryStats> telemetry;     // per telemetry column of the controller
   std::vector<std::string> mujoco_warnings;  // MuJoCo warnings of this run only
   RunTiming timing;
-  Series series;
+  Series series;                   // one row per tick (timeseries.csv)
   std::string model_xml;           // the MJCF as simulated
-  nlohmann::ordered_json metrics;  // metrics.json (SPEC §7)
+  nlohmann::ordered_json metrics;  // metrics.json
   std::string dir;                 // the result folder, once written
   long long frames_written = 0;    // PNG frames in <dir>/frames/
   // Key frames: status "written", "off" (not asked for), "unavailable" (a build without
@@ -126,7 +131,9 @@ class PreparedRun {
   PreparedRun& operator=(PreparedRun&&) noexcept;
   ~PreparedRun();
 
+  // The scenario it was prepared from.
   const Scenario& scenario() const;
+  // What the run needs (rows, columns, bytes), as Prepare estimated it.
   const RunEstimate& estimate() const;
   // The plant built for the run, for instruments (forcebench bench).
   Plant& plant();

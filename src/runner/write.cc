@@ -49,7 +49,7 @@ void WriteResult(const Scenario& s, RunResult& r, const std::string& out_dir) {
   const ResultFolder folder(out_dir + "/" + s.name);
   folder.Write("scenario.resolved.json", s.resolved.dump(2) + "\n");
   folder.Write("model.xml", r.model_xml);
-  // Formatted through a bounded buffer: the CSV text (about 1.75 times the values) is never held.
+  // Formatted through a bounded buffer: the CSV text, larger than the values, is never held.
   folder.WriteStreamed("timeseries.csv", [&r](const ByteSink& sink) { r.series.WriteCsv(sink); });
   folder.Write("run.log", RunLog(s, r));
   WriteKeyFrames(folder, r);

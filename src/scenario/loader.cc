@@ -1,5 +1,6 @@
 // Strict scenario loading: unknown keys, wrong types, out-of-range values and cross-field
-// inconsistencies are errors naming the JSON pointer and the allowed range (SPEC §6).
+// inconsistencies are errors naming the JSON pointer and the allowed range, so that a user
+// finds the mistake from the message alone.
 
 #include <algorithm>
 #include <cctype>

@@ -1,5 +1,5 @@
-// Preset files (issue 12): one JSON object per file naming a controller's parameter values,
-// with the derivation written beside the numbers, read as strictly as scenario files.
+// Preset files (docs/reference/preset.md): one JSON object per file naming a controller's parameter
+// values, with the derivation written beside the numbers, read as strictly as scenario files.
 //
 //   {"name": "paper-sim", "controller": "dahi", "mode": "exp", "derivation": "...",
 //    "values": {"alpha_per_N": 0.2, ...},

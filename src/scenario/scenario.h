@@ -1,5 +1,6 @@
-// A scenario: one fully validated run description (SPEC §6). Every value is filled, either
-// from the file or from the declared default, and echoed as scenario.resolved.json.
+// A scenario: one fully validated run description (docs/reference/scenario.md). Every value is
+// filled, either from the file or from the declared default, and echoed as
+// scenario.resolved.json.
 #pragma once
 
 #include <any>
@@ -44,6 +45,8 @@ struct ScaledPresetValue {
   double value = 0.0;  // the value used: the preset's value times factor
 };
 
+// The /control/controller section: the controller's typed parameters and the preset they came
+// from.
 struct ControllerSection : Section {
   std::string preset;                     // "" when none; a preset file's path made absolute
   std::string preset_source;              // the preset file the values came from
@@ -51,6 +54,7 @@ struct ControllerSection : Section {
   std::string mode;  // the value of its "mode" parameter; "" when it has none (HI, AHI)
 };
 
+// One run as loaded: every section validated and typed, every default filled.
 struct Scenario {
   std::string name;  // run name: the file's name, plus "-<variant>" for variants
   std::string description;
@@ -77,7 +81,9 @@ struct Override {
   std::string pointer;
   nlohmann::json value;
 };
-Override ParseOverride(const std::string& text);  // throws InputError
+// Parses "/json/pointer=VALUE" (VALUE as JSON, else as a bare string); throws InputError naming
+// the text when it is not of that form or not UTF-8.
+Override ParseOverride(const std::string& text);
 
 // Loads a scenario file: one scenario, or one per entry of its "variants" list. Overrides under
 // /variants edit the file's list before the merge, as the same value in the file would; the

@@ -1,6 +1,6 @@
-// What the scenario loader validates against, registered from above (STYLE.md: the scenario
-// layer depends on core only). The runner assembles the schema of the shipped controllers,
-// plants and workpieces (runner/schema.h).
+// What the scenario loader validates against, registered from above (the scenario layer
+// depends on core only: docs/design/index.md). The runner assembles the schema of the shipped
+// controllers, plants and workpieces (runner/schema.h).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The sections every scenario has and the scenario layer itself declares: physics, control
-// period and task (SPEC §5, §6). One declaration per parameter (core/config.h).
+// period and task. One declaration per parameter (core/config.h).
 #pragma once
 
 #include <algorithm>
@@ -30,12 +30,11 @@ struct ControlParams {
     v(period_s, Number("period_s", 1e-4, 1.0, "control period T"));
     v(command_delay_s,
       Number("command_delay_s", 0.0, 1.0,
-             "time from t_k until the servo follows the command computed at t_k, a whole number "
-             "of timesteps below period_s; 0: at once (the servo's first step of the tick uses "
-             "it). Until then the servo, still at every physics step on the current state, "
-             "tracks the previous command; with a delay of a step or more the reading at t_k "
-             "sees the servo's torque of the step from t_k, which that step then reuses whole "
-             "(no second constraint solve a tick)"));
+             "time from the reading at t_k until the servo follows the command computed from "
+             "it, a whole number of timesteps below period_s; 0: at once (from the tick's first "
+             "physics step). Until then the servo, still at every physics step, tracks the "
+             "previous command; with a delay of a step or more the reading at t_k already sees "
+             "the servo's torque of the step from t_k"));
   }
 };
 

@@ -1,4 +1,4 @@
-// The force-sensor model (SPEC §5): the limits the paper names for a real sensor.
+// The force-sensor model: the limits the paper names for a real sensor.
 // Chain per control tick: true force + bias + Gaussian noise -> first-order low-pass ->
 // ADC quantisation -> transport delay of whole ticks.
 #pragma once

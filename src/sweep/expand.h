@@ -1,4 +1,4 @@
-// Expansion of a sweep into its task list, before anything runs (SPEC §12): every task is a
+// Expansion of a sweep into its task list, before anything runs: every task is a
 // fully resolved, validated scenario with a content-derived id and a readable name.
 #pragma once
 

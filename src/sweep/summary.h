@@ -1,4 +1,4 @@
-// The sweep summary (SPEC §12): one row per task in task-list order — index, id, name, base,
+// The sweep summary: one row per task in task-list order — index, id, name, base,
 // replicate, axis values, outcome, stable, the chosen metrics — as summary.csv and
 // summary.json, the Pareto front of the objectives as pareto.csv. Built only from the task
 // list and the result folders, never from timing, so it is byte-identical whatever the

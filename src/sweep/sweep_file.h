@@ -1,5 +1,5 @@
-// Sweep files (SPEC §12): a strict JSON description of many runs — base scenarios, fixed
-// overrides, axes and how they combine, replicates, the metrics of the summary, the Pareto
+// Sweep files (docs/reference/sweep.md): a strict JSON description of many runs — base scenarios,
+// fixed overrides, axes and how they combine, replicates, the metrics of the summary, the Pareto
 // objectives and the stability rule. Loading checks the file's own shape; whether the points
 // fit the scenarios is checked when the sweep is expanded (expand.h).
 #pragma once
@@ -88,7 +88,7 @@ struct SweepSpec {
 SweepSpec LoadSweepFile(const std::string& path);
 SweepSpec LoadSweepJson(const nlohmann::json& doc, const std::string& source);
 
-// The sweep-file reference in Markdown (docs/sweep-reference.md), from the key table the
+// The sweep-file reference in Markdown (docs/reference/sweep.md), from the key table the
 // loader checks against.
 void PrintSweepReference(std::FILE* out);
 

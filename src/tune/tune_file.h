@@ -78,7 +78,7 @@ TuneSpec LoadTuneJson(const nlohmann::json& doc, const std::string& source);
 // The NLopt algorithms a tune file may name.
 const std::vector<std::string>& TuneAlgorithms();
 
-// The tune-file reference in Markdown (docs/tune-reference.md), from the key table the loader
+// The tune-file reference in Markdown (docs/reference/tune.md), from the key table the loader
 // checks against.
 void PrintTuneReference(std::FILE* out);
 

@@ -1,5 +1,5 @@
 // Validation tooling for the steel tape, not part of the plant: simulated probes that measure
-// the MuJoCo chain against beam theory (plant/tape/beam_theory.h; SPEC §4 validation, §11):
+// the MuJoCo chain against beam theory (plant/tape/beam_theory.h):
 // static stiffness under a point load, the first bending frequency, the roller contact and the
 // cost of simulating the tape. Used by tests/tape_beam_test.cc, tests/arm_tape_test.cc and the
 // convergence study (scripts/tape_convergence.sh).

@@ -24,7 +24,7 @@ std::map<std::string, RunResult> RunAll(const std::vector<Scenario>& scenarios);
 // A number inside metrics.json by JSON pointer, e.g. "/force_true/contact/overshoot_pct".
 double Metric(const RunResult& r, const std::string& pointer);
 
-// SPEC §11's timestep check: each run of coarse against its namesake in fine (printing both):
+// The timestep check: each run of coarse against its namesake in fine (printing both):
 // the true force's overshoot within overshoot_pp percentage points and its tracking RMSE within
 // rmse_rel × the coarse RMSE + rmse_abs_N.
 void ExpectSameHeadlineMetrics(const std::map<std::string, RunResult>& coarse,

@@ -1,4 +1,4 @@
-// Planar kinematics and rigid-body terms of the 2-DOF arm (SPEC §4), pure math, no MuJoCo.
+// Planar kinematics and rigid-body terms of the 2-DOF arm, pure math, no MuJoCo.
 //
 // Frames: the world x-z plane (x along the path, z up). Both hinges turn about −y, so a positive
 // angle turns +x towards +z (counter-clockwise with x to the right and z up). q1 is link 1's

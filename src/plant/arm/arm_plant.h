@@ -1,4 +1,4 @@
-// The 2-DOF planar arm of SPEC §4 (models/arm.xml) pressing its roller on a workpiece
+// The 2-DOF planar arm (models/arm.xml, docs/concepts/plants.md) pressing its roller on a workpiece
 // (a Workpiece: the spring plate of plant/spring_plate/, the steel tape of plant/tape/).
 //
 // Position-controlled like an industrial robot: every tick the command (x_c, z_c) — the

@@ -205,7 +205,7 @@ mjModel* LoadModelFromString(const std::string& xml, const std::string& name,
   if (mjModel* m = CopyCompiled(key, who)) return m;
   if (xml.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
     throw InputError(who + ": the model is too large");
-  // mjVFS is about 2 MB in 2.2.2: keep it off the stack.
+  // mjVFS holds mjMAXVFS names of mjMAXVFSNAME bytes (2 MB in 2.2.2): keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
   mjVFS* v = vfs.get();
   const char* file = name.c_str();

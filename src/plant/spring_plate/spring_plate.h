@@ -127,7 +127,7 @@ enum class PlateProfile {
 // ends. The roller-plate contact is frictionless (condim 1): the roller spins freely, so an
 // ideal one feels no tangential force. With friction, the roller touching two adjacent chords
 // at once cannot roll at both contact points and the friction constraints fight (force spikes
-// of up to 8 N and single-tick contact losses at every junction of the sine's boxes).
+// and single-tick contact losses at every junction of two chords).
 // kRestHeight: one flat box; the profile moves the spring's rest position (springref).
 class SpringPlate final : public Workpiece {
  public:

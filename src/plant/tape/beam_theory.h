@@ -1,4 +1,4 @@
-// Euler-Bernoulli closed forms for the steel tape (SPEC §4): the tape workpiece's reach band
+// Euler-Bernoulli closed forms for the steel tape: the tape workpiece's reach band
 // uses them for the deflection it expects under the force, and the validation probes
 // (src/validation/tape_probe.h) measure the MuJoCo chain against them.
 #pragma once

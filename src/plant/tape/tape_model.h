@@ -1,4 +1,4 @@
-// The deformable steel tape as MJCF (SPEC §4, paper §V): a chain of N rigid box segments joined
+// The deformable steel tape as MJCF (paper §V): a chain of N rigid box segments joined
 // by hinges about y, one end clamped, the far end clamped, on a vertical spring, or on a spring
 // whose base rides a linear stage. BuildTapeFragment() returns the pieces another model (the
 // 2-DOF arm) merges into its own sections; StandaloneTapeMjcf() wraps them into a complete

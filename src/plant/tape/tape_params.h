@@ -1,6 +1,6 @@
-// Parameters of the deformable steel-tape workpiece (SPEC §4, paper §V): geometry and material
-// of the strip, its discretisation into hinged rigid segments, the far-end support and the
-// linear stage that can carry it, and the roller-tape contact. SI units throughout.
+// Parameters of the deformable steel-tape workpiece (paper §V, docs/concepts/plants.md): geometry
+// and material of the strip, its discretisation into hinged rigid segments, the far-end support and
+// the linear stage that can carry it, and the roller-tape contact. SI units throughout.
 //
 // Frames (world): the tape lies along +x from its clamped (near) end at x = clamp_x_m, its
 // width along y centred on y = 0, its thickness along z; at rest (straight, before gravity sag)
@@ -117,17 +117,16 @@ struct TapeParams {
     v(segments,
       Integer("segments", 4, kMaxTapeSegments,
               "number N of rigid segments of the hinged chain (>= 7 with gregory hinge "
-              "weights, even with simpson); the stiffness error falls as 1/N^2 (40, gregory: "
-              "the SPEC 4 cases within 0.3 %, a load anywhere on the roller's path within "
-              "0.4 %; see scripts/tape_convergence.sh)"));
+              "weights, even with simpson); the stiffness error against beam theory falls as "
+              "1/N^2 (scripts/tape_convergence.sh prints it against N)"));
     v(hinge_weights, HingeWeightsChoice());
     v(hinge_armature_kg_m2,
       NonNegative("hinge_armature_kg_m2",
                   "rotor inertia added to every hinge, a numerical regulariser: without it "
                   "the light segments chatter under the roller. 1e-4 keeps the contact clean "
-                  "for N <= 80 at 0.25-1 ms steps; it lowers the cantilever's bending "
-                  "frequencies f1/f2/f3 by 0.1/3/18 % at N = 40. 2e-5 (0.7/4.6 % on f2/f3) "
-                  "suffices when contact_timeconst_s >= 4 timestep_s"));
+                  "for N <= 80 at 0.25-1 ms steps and lowers the higher bending frequencies "
+                  "(scripts/tape_convergence.sh prints by how much); 2e-5 suffices when "
+                  "contact_timeconst_s >= 4 timestep_s"));
     v(support, SupportChoice());
     v(support_stiffness_N_per_m,
       Number("support_stiffness_N_per_m", 0.0, 1e7,
@@ -152,8 +151,7 @@ struct TapeParams {
       Number("clamp_timeconst_s", 1e-5, 1.0,
              "MuJoCo solref time constant of the far clamp's two equalities (support = "
              "clamped; unused otherwise); >= 2 timestep_s. They hold the light tape end, so a "
-             "slower one softens the clamp: against 0.001, 0.002 lowers the stiffness 0.1 m from "
-             "the far clamp by 0.02 %, 0.02 by 2.4 %"));
+             "slower one softens the clamp"));
     v(clamp_x_m, Number("clamp_x_m", -10.0, 10.0,
                         "world x of the clamped (near) end; the tape extends along +x"));
     v(top_z_m, Number("top_z_m", -10.0, 10.0,
@@ -161,9 +159,7 @@ struct TapeParams {
     v(contact_timeconst_s,
       Number("contact_timeconst_s", 1e-5, 1.0,
              "MuJoCo solref time constant of the roller-tape contacts; >= 3 timestep_s (at 2 "
-             "the roller chatters on the light segments). At a 1 ms step, 2.5 to 5 ms give the "
-             "paper-exp suite's HI, AHI (0.03) and DAHI (recip) runs the same overshoots within "
-             "0.15 percentage points"));
+             "the roller chatters on the light segments)"));
     v(contact_impedance, Number("contact_impedance", 0.5, 0.9999,
                                 "MuJoCo solimp d of the roller-tape contacts (stiffer towards 1)"));
     v(contact_friction,

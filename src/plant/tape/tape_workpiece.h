@@ -1,4 +1,4 @@
-// The steel tape of paper §V (SPEC §4) as the workpiece under the 2-DOF arm: the hinged chain
+// The steel tape of paper §V as the workpiece under the 2-DOF arm: the hinged chain
 // of tape_model.h pasted into models/arm.xml, with contact pairs to the arm's geom "roller".
 //
 // Placement: /workpiece clamp_x_m and top_z_m put the tape in the world (the defaults, −0.25 m
@@ -9,7 +9,7 @@
 //
 // State: every run starts from the tape's static shape under gravity (ComputeTapeRestPose, a
 // heavily damped settle of the tape alone, computed once per plant), not from the straight
-// tape, which sags ~0.75 mm (clamped) and would ring for seconds. moving_elastic moves the
+// tape, which would sag under its own weight and ring for seconds. moving_elastic moves the
 // stage's mocap body before every physics step.
 //
 // Reach band (SurfaceBand): the rest surface height at x, and below it the static deflection

@@ -16,11 +16,10 @@ namespace fb::render {
 std::vector<unsigned char> EncodePng(const unsigned char* rgb, int width, int height) {
   LodePNGState st;
   lodepng_state_init(&st);
-  // Measured with bench/render_bench (BM_EncodePng) on a 640x480 slider frame: lodepng's
-  // defaults take ~24 ms CPU, almost all of it in the "minsum" filter search and lazy
-  // matching. No filter, no lazy matching and a fixed RGB format (no colour analysis): ~9 ms
-  // for the same size (43 kB). A smaller window or Huffman-only saves little time for files
-  // 1.7x to 9x bigger.
+  // lodepng's defaults spend almost all their time in the "minsum" filter search and lazy
+  // matching. No filter, no lazy matching and a fixed RGB format (no colour analysis) encode a
+  // frame a few times faster; a smaller window or Huffman-only saves little time for much
+  // bigger files (bench/render_bench BM_EncodePng compares the settings).
   st.encoder.auto_convert = 0;
   st.encoder.filter_strategy = LFS_ZERO;
   st.encoder.zlibsettings.btype = 2;

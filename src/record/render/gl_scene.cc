@@ -26,7 +26,7 @@ constexpr int kWindowPx = 16;  // OSMesa's own framebuffer; frames go to MuJoCo'
 // One OSMesa context per thread, kept for the next scene on that thread: creating a context
 // and letting llvmpipe compile its shader variants again is most of what a run's few key
 // frames cost. A second scene alive at once on the thread (frames and key frames) makes its
-// own. MuJoCo's render context (per model) is made and freed with each scene as before.
+// own. MuJoCo's render context (per model) is made and freed with each scene.
 struct ThreadContext {
   OSMesaContext ctx = nullptr;
   bool in_use = false;
@@ -94,8 +94,8 @@ GlScene::GlScene(const mjModel* m, int camera_id, int width_px, int height_px, b
   }
   CallMujoco("selecting the off-screen buffer", [this] { mjr_setBuffer(mjFB_OFFSCREEN, &con_); });
 
-  // Shadows and reflections triple llvmpipe's time per frame (measured ~80 vs ~25 ms at
-  // 640x480) and add nothing to judging a contact.
+  // Shadows and reflections take most of llvmpipe's time per frame (bench/render_bench) and add
+  // nothing to judging a contact.
   scn_.flags[mjRND_SHADOW] = 0;
   scn_.flags[mjRND_REFLECTION] = 0;
   scn_.flags[mjRND_SKYBOX] = 0;
