@@ -13,9 +13,9 @@ namespace {
 TEST(Docs, ScenarioReferenceMatchesTheCode) {
   const auto r = test::RunCli("list --markdown");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string committed = test::ReadFile(test::SourceDir() + "/docs/scenario-reference.md");
-  EXPECT_EQ(r.out, committed) << "docs/scenario-reference.md is stale: regenerate it with\n"
-                                 "  build/forcebench list --markdown > docs/scenario-reference.md";
+  const std::string committed = test::ReadFile(test::SourceDir() + "/docs/reference/scenario.md");
+  EXPECT_EQ(r.out, committed) << "docs/reference/scenario.md is stale: regenerate with\n"
+                                 "  bash scripts/make_docs_reference.sh";
 }
 
 TEST(Docs, ReadmeCommandsExist) {

@@ -1,4 +1,4 @@
-// Sweep files and their expansion (SPEC §12): grid, zip and random combinations, linear and
+// Sweep files and their expansion: grid, zip and random combinations, linear and
 // log ranges, samples reproducible by seed, content-derived task ids, and every sweep-file
 // error as one line naming the axis, the point and the range (exit 2). No simulation here.
 #include <gtest/gtest.h>
@@ -288,9 +288,9 @@ TEST(SweepSlurmScripts, NoSubmitWritesTheArrayAndCollectScripts) {
 TEST(SweepDocs, ReferenceMatchesTheCode) {
   const auto r = test::RunCli("sweep --markdown");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/sweep-reference.md"))
-      << "docs/sweep-reference.md is stale: regenerate it with\n"
-         "  build/forcebench sweep --markdown > docs/sweep-reference.md";
+  EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/reference/sweep.md"))
+      << "docs/reference/sweep.md is stale: regenerate with\n"
+         "  bash scripts/make_docs_reference.sh";
 }
 
 TEST(SweepDocs, StudyFilesExpand) {

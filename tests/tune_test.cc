@@ -36,9 +36,9 @@ std::string Write(const std::string& dir, const std::string& name, const json& j
 TEST(Tune, ReferenceMatchesTheCode) {
   const auto r = test::RunCli("tune --markdown");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/tune-reference.md"))
-      << "docs/tune-reference.md is stale: regenerate it with\n"
-         "  build/forcebench tune --markdown > docs/tune-reference.md";
+  EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/reference/tune.md"))
+      << "docs/reference/tune.md is stale: regenerate with\n"
+         "  bash scripts/make_docs_reference.sh";
 }
 
 TEST(Tune, ShippedTuneFilesAreValid) {

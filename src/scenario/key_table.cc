@@ -124,8 +124,11 @@ bool IsPlainName(const std::string& name, std::size_t max_length) {
 
 void PrintKeyTables(std::FILE* out, const std::vector<KeyDoc>& keys,
                     const std::vector<std::pair<const char*, const char*>>& sections) {
-  for (const auto& [section, title] : sections) {
-    std::fprintf(out, "## %s\n\n| key | type | default | meaning |\n|---|---|---|---|\n", title);
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    const auto& [section, title] = sections[i];
+    if (i > 0) std::fprintf(out, "\n");  // between tables only: the page ends with one '\n'
+    std::fprintf(out, "## %s\n\n| key | type | default | meaning |\n| --- | --- | --- | --- |\n",
+                 title);
     for (const KeyDoc& k : keys) {
       if (std::strcmp(k.section, section) != 0) continue;
       const std::string def = k.def[0] == '\0'               ? "required"
@@ -133,7 +136,6 @@ void PrintKeyTables(std::FILE* out, const std::vector<KeyDoc>& keys,
                                                              : std::string("`") + k.def + "`";
       std::fprintf(out, "| `%s` | %s | %s | %s |\n", k.key, k.type, def.c_str(), k.meaning);
     }
-    std::fprintf(out, "\n");
   }
 }
 
