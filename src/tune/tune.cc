@@ -630,10 +630,10 @@ TuneOutcome RunTune(const TuneSpec& spec, const TuneOptions& opt) {
       "forcebench tune " + spec.source + " (" + spec.algorithm + ", " +
       std::to_string(spec.starts) + " start(s), at most " + std::to_string(spec.max_evaluations) +
       " evaluations each, seed " + std::to_string(spec.seed) + "; " +
-      std::to_string(out.evaluations) + " evaluations; forcebench " + kVersion + " " +
-      GitRevision() + "). Minimises J = " + ObjectiveText(spec) + " over the training runs " +
-      RunNames(train) + (spec.set.empty() ? "" : " with " + json(spec.doc["set"]).dump()) +
-      ". Start " + ValuesText(spec, x0) + ": J = " + Short(start_eval.objective) + "; result " +
+      std::to_string(out.evaluations) + " evaluations; forcebench " + kVersion +
+      "). Minimises J = " + ObjectiveText(spec) + " over the training runs " + RunNames(train) +
+      (spec.set.empty() ? "" : " with " + json(spec.doc["set"]).dump()) + ". Start " +
+      ValuesText(spec, x0) + ": J = " + Short(start_eval.objective) + "; result " +
       ValuesText(spec, best_eval.x) + ": J = " + Short(best_eval.objective) + ".";
   if (out.has_validation)
     derivation += " Validation runs " + RunNames(valid) + ": J = " + Short(vstart.objective) +
