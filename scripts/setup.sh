@@ -14,7 +14,10 @@ PACKAGES=(
   clang-14 libfuzzer-14-dev libclang-rt-14-dev   # scripts/fuzz.sh (libFuzzer)
   ffmpeg python3-matplotlib        # video and plots
   slurm-wlm munge                  # the Slurm backend's test (scripts/slurm_local.sh)
+  mkdocs                           # the documentation site (scripts/check_docs.sh)
 )
+# Checkers from the npm registry, pinned, installed into build-npm/ (scripts/check_docs.sh).
+NPM_TOOLS=(markdownlint-cli2@0.14.0)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -23,14 +26,34 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# Node.js and npm only where no node is installed (a node from elsewhere is kept).
+if ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} Debian packages present"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" </dev/null
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" </dev/null
+# The npm tools: a test that needs one says so and skips where the registry cannot be reached.
+cd "$(dirname "$0")/.."
+npm_missing=()
+for t in "${NPM_TOOLS[@]}"; do
+  name=${t%@*} version=${t##*@}
+  have=$(node -p "require('./build-npm/node_modules/$name/package.json').version" 2>/dev/null || true)
+  [ "$have" = "$version" ] || npm_missing+=("$t")
+done
+if [ ${#npm_missing[@]} -eq 0 ]; then
+  echo "setup: all ${#NPM_TOOLS[@]} npm tools present"
+elif npm install --prefix build-npm --no-save --no-package-lock --no-audit --no-fund \
+    "${npm_missing[@]}" </dev/null >build-npm.log 2>&1; then
+  echo "setup: installed ${npm_missing[*]} into build-npm/"
+else
+  echo "setup: could not install ${npm_missing[*]} from the npm registry (see build-npm.log);" \
+    "the checks that need them are skipped"
+fi

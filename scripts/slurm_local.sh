@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A single-node Slurm on this machine, for the Slurm backend's test and for trying it out:
+# A single-node Slurm on the local host, for the Slurm backend's test and for trying it out:
 #   bash scripts/slurm_local.sh start   # munged, slurmctld and slurmd on 127.0.0.1, as root
 #   export SLURM_CONF=/tmp/forcebench-slurm/slurm.conf   # then sbatch, squeue, sinfo work
 #   bash scripts/slurm_local.sh stop

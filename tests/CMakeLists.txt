@@ -52,7 +52,8 @@ target_sources(controller_contract_test PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/allo
 target_sources(fuzz_corpus_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
 target_sources(bad_input_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cc)
 
-# Formatting is part of the tests (STYLE.md: clang-format, Google base, 100 columns).
+# Formatting is part of the tests (clang-format with the repo's .clang-format: Google base, 100
+# columns).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME format_check
@@ -85,3 +86,29 @@ set_tests_properties(paper_exp_claims_test PROPERTIES FIXTURES_REQUIRED suite_re
                      ENVIRONMENT FORCEBENCH_SUITE_RESULTS=${CMAKE_BINARY_DIR}/gate/results)
 # The longest tests start first under ctest -j, beside the short ones, instead of last.
 set_tests_properties(gate plugin_example PROPERTIES COST 1000)
+
+# The documentation as a reader meets it (scripts/check_docs.sh): the site builds with mkdocs
+# --strict, markdownlint, every relative link resolves, every sh block a reader copies is marked,
+# no file cites what the repository does not hold.
+add_test(NAME docs_site COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_docs.sh
+                                ${CMAKE_BINARY_DIR}/site)
+# The runnable sh blocks of README.md, getting-started and the tutorials, in a scratch copy of the
+# repository, so a changed flag fails here instead of for a reader.
+add_test(NAME docs_blocks COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check_docs.py blocks
+                                  ${CMAKE_BINARY_DIR})
+set_tests_properties(docs_blocks PROPERTIES TIMEOUT 1800 COST 500)
+# README's main table is the first table the main job prints: the gate's run of paper-sim.
+add_test(NAME readme_table COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check_docs.py readme-table
+                                   ${CMAKE_BINARY_DIR}/gate/report/paper-sim-summary.txt)
+set_tests_properties(readme_table PROPERTIES FIXTURES_REQUIRED suite_results)
+# The Reference pages: the generated ones match the binary, the hand-written ones the code and
+# short runs of each plant (scripts/make_docs_reference.sh).
+add_test(NAME docs_reference COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make_docs_reference.sh
+                                     $<TARGET_FILE:forcebench> --check)
+set_tests_properties(docs_reference PROPERTIES TIMEOUT 300)
+# The generated pages of docs/paper/ against the gate's runs and check report; the test runs the
+# sigma and alpha x beta sweeps itself (scripts/make_docs_results.sh check).
+add_test(NAME docs_results
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make_docs_results.sh check ${CMAKE_BINARY_DIR}/gate)
+set_tests_properties(docs_results PROPERTIES FIXTURES_REQUIRED suite_results TIMEOUT 300
+                     ENVIRONMENT FORCEBENCH=$<TARGET_FILE:forcebench>)

@@ -280,7 +280,7 @@ TEST(RenderCli, VideoWithAndWithoutFfmpeg) {
   EXPECT_TRUE(fs::exists(run_dir + "/frames/frame_000005.png"));
   EXPECT_FALSE(fs::exists(run_dir + "/video.mp4"));
   EXPECT_NE(test::ReadFile(run_dir + "/run.log").find("ffmpeg was not found"), std::string::npos);
-  // With ffmpeg (when this machine has it): video.mp4, named in metrics.json.
+  // With ffmpeg (when it is installed): video.mp4, named in metrics.json.
   if (system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg not installed";
   const auto yes = test::RunCli(args);
   EXPECT_EQ(yes.exit_code, 0) << yes.err;

@@ -1,5 +1,5 @@
 // The Slurm backend against a real Slurm: scripts/slurm_local.sh brings up munged,
-// slurmctld and slurmd on this machine; an 8-task sweep goes through sbatch as a job array
+// slurmctld and slurmd on the local host; an 8-task sweep goes through sbatch as a job array
 // with a dependent collect job, and its summary must be byte-identical to the local
 // backend's. If Slurm cannot start, the test fails and prints the daemons' logs.
 #include <gtest/gtest.h>
