@@ -112,3 +112,7 @@ add_test(NAME docs_results
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make_docs_results.sh check ${CMAKE_BINARY_DIR}/gate)
 set_tests_properties(docs_results PROPERTIES FIXTURES_REQUIRED suite_results TIMEOUT 300
                      ENVIRONMENT FORCEBENCH=$<TARGET_FILE:forcebench>)
+# The main job's "how the paper fared" (scripts/claims_verdict.sh) on the gate's runs.
+add_test(NAME claims_verdict COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claims_verdict_test.sh
+                                     $<TARGET_FILE:forcebench> ${CMAKE_BINARY_DIR}/gate/results)
+set_tests_properties(claims_verdict PROPERTIES FIXTURES_REQUIRED suite_results)
