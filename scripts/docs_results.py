@@ -692,8 +692,8 @@ def page_arm(inp):
         p.add("## The arm against the slider\n\n" + para(
             "Each run of this suite beside the same run on the slider ([Simulation on the "
             "slider](simulation.md)); the arm's own claims bound how far the two may lie "
-            "apart. `forcebench compare results results --prefix sim-arm- sim-slider-` prints "
-            "the same comparison with the differences.") + "\n" + table(
+            "apart. `forcebench compare results results --prefix sim-slider- sim-arm-` prints "
+            "the same comparison with the differences, arm − slider.") + "\n" + table(
                 ["run", "overshoot % arm", "overshoot % slider", "RMSE N arm", "RMSE N slider",
                  "max error N arm", "max error N slider"], rows))
     p.add(claims_block(suite, inp.claims[suite],

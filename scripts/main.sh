@@ -19,8 +19,8 @@ echo
 echo "== the same suite on the 2-DOF arm =="
 build/forcebench run scenarios/arm-sim/ --out results "${KEY[@]}"
 echo
-echo "== arm vs slider (true force) =="
-build/forcebench compare results results --prefix sim-arm- sim-slider-
+echo "== arm vs slider (true force): Δ = arm − slider, in % of the slider =="
+build/forcebench compare results results --prefix sim-slider- sim-arm-
 echo
 echo "== paper experiment suite (paper §V): the arm on the steel tape, f_d = 3 N, 50 s each =="
 build/forcebench run scenarios/paper-exp/ --out results "${KEY[@]}"

@@ -131,26 +131,42 @@ TEST(GateCli, BaselineWritesRefusesToOverwriteAndUpdatePrintsChanges) {
   EXPECT_EQ(RunCli("check " + kData + "/run1 --baseline " + f + " --only 'equal'").exit_code, 0);
 }
 
-TEST(GateCli, ComparePairsRunsByNameOrPrefix) {
+TEST(GateCli, CompareOldNewPrintsNewMinusOldInPercentOfOld) {
+  // run1 is OLD, run2 NEW: worse's overshoot went 10 -> 10.8, Δ = +0.8 = +8 % of 10.
   auto r = RunCli("compare " + kData + "/run1 " + kData + "/run2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("| worse | 10 / 10.8 (-0.8, -7.41 %) | 0.1 / 0.1045 (-0.0045, -4.31 %) |"),
-            std::string::npos)
-      << r.out;
-  EXPECT_EQ(r.out.rfind("| run | overshoot % A / B (Δ, Δ %) | RMSE N A / B (Δ, Δ %) | max error N "
-                        "A / B (Δ, Δ %) |\n|---|---|---|---|\n",
+  EXPECT_EQ(r.out.rfind("| run | overshoot % run1 | overshoot % run2 | Δ run2 − run1 (% of run1) "
+                        "| RMSE N run1 | RMSE N run2 | Δ run2 − run1 (% of run1) | max error N "
+                        "run1 | max error N run2 | Δ run2 − run1 (% of run1) |\n"
+                        "|---|---|---|---|---|---|---|---|---|---|\n",
                         0),
             0u)
       << r.out;
-  // run1's zero-equal pairs with run2's equal; null shows as null.
+  EXPECT_NE(r.out.find("| worse | 10 | 10.8 | +0.8 (+8 %) | 0.1 | 0.1045 | +0.0045 (+4.5 %) |"),
+            std::string::npos)
+      << r.out;
+  // The other way round, the signs and the reference of the percentage turn.
+  r = RunCli("compare " + kData + "/run2 " + kData + "/run1");
+  EXPECT_NE(r.out.find("| worse | 10.8 | 10 | -0.8 (-7.41 %) |"), std::string::npos) << r.out;
+  // run1's zero-equal pairs with run2's equal; an OLD of 0 has no Δ %.
   r = RunCli("compare " + kData + "/run1 " + kData + "/run2 --prefix zero- '' --metric " +
              "/telemetry/sigma/tracking/mean");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
-            "| run | `/telemetry/sigma/tracking/mean` zero / B (Δ, Δ %) |\n|---|---|\n"
-            "| equal | 0 / 0.05 (-0.05, -100 %) |\n");
+            "| run | `/telemetry/sigma/tracking/mean` run1 | `/telemetry/sigma/tracking/mean` run2 "
+            "| Δ run2 − run1 (% of run1) |\n|---|---|---|---|\n"
+            "| equal | 0 | 0.05 | +0.05 |\n");
+  // One folder against itself: the prefixes name the sides.
+  r = RunCli("compare " + kData + "/run1 " + kData + "/run1/ --prefix zero- '' --metric " +
+             "/force_true/contact/overshoot_pct");
+  EXPECT_EQ(
+      r.out.rfind("| run | overshoot % zero | overshoot % run1 | Δ run1 − zero (% of zero) |", 0),
+      0u)
+      << r.out;
   r = RunCli("compare " + kData + "/run1 " + kData + "/run2 --prefix sim-arm- sim-slider-");
   EXPECT_EQ(r.exit_code, 2);
+  r = RunCli("compare --help");
+  EXPECT_NE(r.out.find("Δ = NEW − OLD"), std::string::npos) << r.out;
 }
 
 TEST(GateCli, SuiteFoldersKeepTheirClaimsOutOfRunAndList) {

@@ -1,4 +1,5 @@
-// forcebench compare A B : two sets of runs side by side, as a Markdown table.
+// forcebench compare OLD NEW : two sets of runs side by side, as a Markdown table, with
+// Δ = NEW − OLD in % of OLD.
 #include <cstdio>
 #include <memory>
 
@@ -11,30 +12,25 @@ namespace fb {
 namespace {
 
 struct CompareArgs {
-  std::string a, b;
+  std::string old_path, new_path;
   std::vector<std::string> prefixes, metrics;
 };
 
-std::string Trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '-' || s.back() == '_')) s.pop_back();
-  return s;
-}
-
 int DoCompare(const CompareArgs& c) {
-  const gate::RunSet a = gate::LoadResults({c.a}, LoadStrictJsonFile);
-  const gate::RunSet b = gate::LoadResults({c.b}, LoadStrictJsonFile);
-  const std::string pa = c.prefixes.empty() ? "" : c.prefixes[0];
-  const std::string pb = c.prefixes.empty() ? "" : c.prefixes[1];
-  const auto pairs = gate::PairRuns(a, b, pa, pb);
+  const gate::RunSet old_runs = gate::LoadResults({c.old_path}, LoadStrictJsonFile);
+  const gate::RunSet new_runs = gate::LoadResults({c.new_path}, LoadStrictJsonFile);
+  const std::string po = c.prefixes.empty() ? "" : c.prefixes[0];
+  const std::string pn = c.prefixes.empty() ? "" : c.prefixes[1];
+  const auto pairs = gate::PairRuns(old_runs, new_runs, po, pn);
   if (pairs.empty())
-    throw InputError("compare: no run of " + c.a + (pa.empty() ? "" : " named " + pa + "*") +
-                     " has a partner in " + c.b + (pb.empty() ? "" : " named " + pb + "*"));
+    throw InputError("compare: no run of " + c.old_path + (po.empty() ? "" : " named " + po + "*") +
+                     " has a partner in " + c.new_path + (pn.empty() ? "" : " named " + pn + "*"));
   const std::vector<std::string> metrics =
       c.metrics.empty() ? gate::DefaultCompareMetrics() : c.metrics;
   for (const std::string& m : metrics)
     if (m.empty() || m[0] != '/') throw InputError("--metric " + m + ": expected a JSON pointer");
-  const std::string la = pa.empty() ? "A" : Trimmed(pa), lb = pb.empty() ? "B" : Trimmed(pb);
-  std::fputs(gate::CompareMarkdown(a, b, pairs, metrics, la, lb).c_str(), stdout);
+  const auto [lo, ln] = gate::CompareLabels(c.old_path, c.new_path, po, pn);
+  std::fputs(gate::CompareMarkdown(old_runs, new_runs, pairs, metrics, lo, ln).c_str(), stdout);
   return kExitOk;
 }
 
@@ -43,11 +39,17 @@ int DoCompare(const CompareArgs& c) {
 void AddCompareCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "compare", "Two sets of runs side by side per run and metric, with delta and delta %");
-  cmd->add_option("a", args->a, "run folder or folder of run folders")->required();
-  cmd->add_option("b", args->b, "run folder or folder of run folders")->required();
+      "compare",
+      "Two sets of runs side by side, OLD then NEW, per run and metric, with Δ = NEW − OLD and "
+      "Δ % of OLD");
+  cmd->add_option("old", args->old_path,
+                  "the reference: a run folder or folder of run folders (results/)")
+      ->required();
+  cmd->add_option("new", args->new_path,
+                  "the runs compared with it: a run folder or folder of run folders")
+      ->required();
   cmd->add_option("--prefix", args->prefixes,
-                  "PREFIX_A PREFIX_B: pair A's PREFIX_A<rest> with B's PREFIX_B<rest>")
+                  "PREFIX_OLD PREFIX_NEW: pair OLD's PREFIX_OLD<rest> with NEW's PREFIX_NEW<rest>")
       ->expected(2);
   cmd->add_option("--metric", args->metrics,
                   "JSON pointer into metrics.json (repeatable; default: overshoot, RMSE, max "

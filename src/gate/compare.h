@@ -1,7 +1,7 @@
-// Two run sets side by side (forcebench compare): runs paired by name, optionally after
-// stripping a prefix from each side (results/sim-arm-plane-hi with results/sim-slider-plane-hi
-// for prefixes "sim-arm-" and "sim-slider-"), one Markdown row per pair, per metric
-// "a / b (Δ, Δ %)".
+// Two run sets side by side (forcebench compare OLD NEW): runs paired by name, optionally after
+// stripping a prefix from each side (results/sim-slider-plane-hi with results/sim-arm-plane-hi
+// for prefixes "sim-slider-" and "sim-arm-"), one Markdown row per pair, per metric the old and
+// the new value and Δ = new − old with Δ % of |old|.
 #pragma once
 
 #include <string>
@@ -13,19 +13,27 @@ namespace fb::gate {
 
 struct RunPair {
   std::string key;  // the name without its prefix
-  std::string a, b;
+  std::string old_run, new_run;
 };
 
-// Pairs every run of a whose name starts with prefix_a with the run of b named
-// prefix_b + the rest; sorted by key. Runs without a partner are left out.
-std::vector<RunPair> PairRuns(const RunSet& a, const RunSet& b, const std::string& prefix_a,
-                              const std::string& prefix_b);
+// Pairs every run of old_runs whose name starts with prefix_old with the run of new_runs named
+// prefix_new + the rest; sorted by key. Runs without a partner are left out.
+std::vector<RunPair> PairRuns(const RunSet& old_runs, const RunSet& new_runs,
+                              const std::string& prefix_old, const std::string& prefix_new);
 
 std::vector<std::string> DefaultCompareMetrics();  // overshoot, RMSE, max error of the true force
 
-// label_a, label_b name the sides in the header.
-std::string CompareMarkdown(const RunSet& a, const RunSet& b, const std::vector<RunPair>& pairs,
-                            const std::vector<std::string>& pointers, const std::string& label_a,
-                            const std::string& label_b);
+// The column labels of the two sides: the folders' names; when those are the same, the prefixes
+// without their trailing - or _ (when they differ), else the paths as given, else "old" and "new".
+std::pair<std::string, std::string> CompareLabels(const std::string& old_path,
+                                                  const std::string& new_path,
+                                                  const std::string& prefix_old,
+                                                  const std::string& prefix_new);
+
+// label_old, label_new name the sides in the header, which states Δ's direction.
+std::string CompareMarkdown(const RunSet& old_runs, const RunSet& new_runs,
+                            const std::vector<RunPair>& pairs,
+                            const std::vector<std::string>& pointers, const std::string& label_old,
+                            const std::string& label_new);
 
 }  // namespace fb::gate
