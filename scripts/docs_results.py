@@ -1261,7 +1261,10 @@ def bench_page(out, docs):
         "least disturbed round.",
     ])
     t += "\n" + para("The command prints the same table; `--json FILE` writes it in Google "
-                     "Benchmark's JSON layout:") + "\n```sh\n%s\n```\n" % st["command"]
+                     "Benchmark's JSON layout, where each run's ratio entry carries the median "
+                     "ratio as its real and CPU time, so that Google Benchmark's `compare.py "
+                     "benchmarks OLD.json NEW.json` compares two machines or builds entry by "
+                     "entry:") + "\n```sh\n%s\n```\n" % st["command"]
     path = os.path.join(docs, "performance", "index.md")
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:

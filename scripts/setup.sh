@@ -15,6 +15,7 @@ PACKAGES=(
   ffmpeg python3-matplotlib        # video and plots
   slurm-wlm munge                  # the Slurm backend's test (scripts/slurm_local.sh)
   mkdocs                           # the documentation site (scripts/check_docs.sh)
+  libbenchmark-tools python3-scipy # Google Benchmark's compare.py, for bench --json's test
 )
 # Checkers from the npm registry, pinned, installed into build-npm/ (scripts/check_docs.sh).
 NPM_TOOLS=(markdownlint-cli2@0.14.0)

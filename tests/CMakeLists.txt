@@ -76,6 +76,13 @@ add_test(NAME plugin_example
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
 
+# bench --json as Google Benchmark's compare.py reads it: the ratio entries are rows of its
+# table (tests/bench_json/check_compare.sh). Skipped without libbenchmark-tools.
+add_test(NAME bench_compare_py
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_json/check_compare.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(bench_compare_py PROPERTIES SKIP_RETURN_CODE 77)
+
 # The regression gate forcebench runs on itself: the three suites against the committed
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>

@@ -157,6 +157,10 @@ TEST(Bench, CliPrintsTheTableAndWritesGoogleBenchmarkJson) {
   EXPECT_EQ(ratio["physics_steps"], 100 * 8);
   EXPECT_EQ(ratio["replay_max_abs_dqpos"], 0.0);
   EXPECT_EQ(ratio["ratios"].size(), 3u);
+  // The median ratios in the time fields, which tools comparing two files (compare.py) read.
+  EXPECT_EQ(ratio["cpu_time"], ratio["ratio_median"]);
+  EXPECT_GT(ratio["real_time"].get<double>(), 0.0);
+  EXPECT_EQ(ratio["time_unit"], "ms");
   // Peak RSS of a separate run without key frames: a few MB to a few hundred.
   EXPECT_GT(ratio["peak_rss_mb"].get<double>(), 2.0);
   EXPECT_LT(ratio["peak_rss_mb"].get<double>(), 500.0);

@@ -110,8 +110,10 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--duration", args->duration_s,
                   "simulate this long instead of each scenario's /task/duration_s [s]")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--json", args->json,
-                  "also write the results as JSON in Google Benchmark's layout ('-': stdout)");
+  cmd->add_option(
+      "--json", args->json,
+      "also write the results as JSON in Google Benchmark's layout, which its compare.py "
+      "compares ('-': stdout)");
   cmd->add_flag("--no-rss", args->no_rss, "do not measure peak RSS (one more run per scenario)");
   cmd->callback([args, exit_code] {
     std::vector<Job> jobs;

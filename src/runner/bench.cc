@@ -293,6 +293,15 @@ nlohmann::ordered_json BenchJson(const std::vector<BenchRun>& runs, const BenchO
     e["aggregate_name"] = "ratio";
     e["aggregate_unit"] = "ratio";
     e["iterations"] = static_cast<int>(b.harness.size());
+    // The median ratio in the time fields, as Google Benchmark writes its non-time aggregates
+    // (in the family's time_unit): tools that compare two runs' files (compare.py) read these.
+    std::vector<double> wall_ratios;
+    for (std::size_t i = 0; i < b.harness.size() && i < b.raw.size(); ++i)
+      wall_ratios.push_back(b.raw[i].wall_s > 0 ? b.harness[i].wall_s / b.raw[i].wall_s
+                                                : std::nan(""));
+    e["real_time"] = Median(wall_ratios);
+    e["cpu_time"] = b.RatioMedian();
+    e["time_unit"] = "ms";
     e["plant"] = b.plant;
     e["simulated_s"] = b.sim_s;
     e["physics_steps"] = b.steps;

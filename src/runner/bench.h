@@ -69,7 +69,8 @@ LoopTime RawLoop(const mjModel* m, const mjData* start, const StepInputs& layout
 
 // The results in Google Benchmark's JSON layout: "context" (date, host, CPUs, load, build,
 // versions) and "benchmarks" (per run and round a harness and a raw iteration entry, their
-// median and min aggregates, and a ratio entry with ratio_min, ratio_median, peak RSS).
+// median and min aggregates, and a ratio entry with ratio_min, ratio_median, peak RSS, and the
+// median harness/raw ratio of wall and of CPU time as its real_time and cpu_time).
 nlohmann::ordered_json BenchJson(const std::vector<BenchRun>& runs, const BenchOptions& o);
 // The console table: one line per run.
 std::string BenchTable(const std::vector<BenchRun>& runs);
