@@ -307,12 +307,13 @@ def parse_check_markdown(path):
     with open(path) as f:
         for line in f:
             line = line.rstrip("\n")
-            if line.startswith("### "):
-                on = line == "### Claims"
+            if line.startswith("#"):
+                on = line == "## Claims"
                 continue
             if not on or not line.startswith("| ") or line.startswith("| verdict "):
                 continue
-            cells = [c.strip().replace("\\|", "|")
+            # check escapes | \ < * _ ` in text cells (and | in code spans) with a backslash.
+            cells = [re.sub(r"\\([|\\<*_`])", r"\1", c.strip())
                      for c in re.split(r"(?<!\\)\|", line)[1:-1]]
             if len(cells) != 5:
                 raise InputError("%s: unexpected claims row: %s" % (path, line))

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The regression gate forcebench runs on itself in CI: simulate the three suites, then check
 # them against the committed baselines (scenarios/baselines/) and the claims files next to each
-# suite. Writes OUT/results/<run>/ and the reports OUT/report/{junit.xml,summary.md,index.html}
-# with force and σ plots. Exit code: that of forcebench check (0 pass, 1 a regression, 2 bad
-# input). ctest runs it as the test "gate".
+# suite. Writes OUT/results/<run>/ and the report folder OUT/report/: junit.xml, summary.md and
+# index.html with force and σ plots and a copy of the checked runs' contact sheets, so that the
+# folder alone is the CI artifact. Exit code: that of forcebench check (0 pass, 1 a regression or
+# a run made from other inputs than its baseline's, 2 bad input). ctest runs it as the test
+# "gate".
 #
 # usage: scripts/gate.sh [FORCEBENCH] [OUT]   (defaults: build/forcebench, build/gate)
 set -euo pipefail
@@ -51,4 +53,4 @@ for s in "${suites[@]}"; do
   args+=(--baseline "scenarios/baselines/$s.baseline.json" --claims "scenarios/$s/claims.json")
 done
 "$fb" check "$out/results" "${args[@]}" --brief --junit "$out/report/junit.xml" \
-  --markdown "$out/report/summary.md" --html "$out/report/index.html" "${figures[@]}"
+  --markdown "$out/report/summary.md" --html "$out/report" "${figures[@]}"

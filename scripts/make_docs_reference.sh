@@ -460,7 +460,7 @@ refcheck keys "$ref/preset.md" "$root/src/scenario/preset_file.cc" -- \
   'constexpr const char\* kRule\w+ = "([^"]+)"'
 refcheck keys "$ref/claims.md" "$root/src/gate/claims.cc" "$root/src/gate/expr.cc" -- \
   'constexpr const char\* k\w+Kind = "([^"]+)"' 'id == "(\w+)"'
-refcheck keys "$ref/baseline.md" "$root/src/gate/baseline.cc" -- \
+refcheck keys "$ref/baseline.md" "$root/src/gate/baseline.cc" "$root/src/gate/inputs.cc" -- \
   'constexpr const char\* k\w+Kind = "([^"]+)"' 'case Direction::k\w+:\s*return "(\w+)";' \
   'br\.outcome != "(\w+)"'
 
@@ -479,10 +479,13 @@ if "$py" "$tmp/refcheck.py" example "$ref/preset.md" 0 "$ex/presets/example.json
 else
   failed=1
 fi
-# The claims and baseline examples name the slider runs: check must pass them on those runs.
+# The claims and baseline examples name the slider runs: check must pass them on those runs (the
+# baseline example's inputs are cut short, so they are allowed to differ).
 for kind in claims baseline; do
+  allow=()
+  [ "$kind" = baseline ] && allow=(--allow-input-change)
   if "$py" "$tmp/refcheck.py" example "$ref/$kind.md" 0 "$ex/$kind.json"; then
-    if ! out=$(fb check --brief "--$kind" "$ex/$kind.json" "$runs/slider" 2>&1); then
+    if ! out=$(fb check --brief "${allow[@]}" "--$kind" "$ex/$kind.json" "$runs/slider" 2>&1); then
       fail "docs/reference/$kind.md: forcebench check --$kind fails the example on the short" \
         "slider runs: $out"
     fi

@@ -17,8 +17,10 @@ PACKAGES=(
   mkdocs                           # the documentation site (scripts/check_docs.sh)
   libbenchmark-tools python3-scipy # Google Benchmark's compare.py, for bench --json's test
 )
-# Checkers from the npm registry, pinned, installed into build-npm/ (scripts/check_docs.sh).
-NPM_TOOLS=(markdownlint-cli2@0.14.0)
+# Checkers from the npm registry, pinned, installed into build-npm/: markdownlint-cli2 for the
+# documentation and check's Markdown report (scripts/check_docs.sh, tests/report/), html-validate
+# (8.x runs on Node 16.14 and later) for check's HTML report.
+NPM_TOOLS=(markdownlint-cli2@0.14.0 html-validate@8.29.0)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -51,8 +53,9 @@ for t in "${NPM_TOOLS[@]}"; do
 done
 if [ ${#npm_missing[@]} -eq 0 ]; then
   echo "setup: all ${#NPM_TOOLS[@]} npm tools present"
+# All of them at once: without a package.json, npm removes what a --no-save install leaves out.
 elif npm install --prefix build-npm --no-save --no-package-lock --no-audit --no-fund \
-    "${npm_missing[@]}" </dev/null >build-npm.log 2>&1; then
+    "${NPM_TOOLS[@]}" </dev/null >build-npm.log 2>&1; then
   echo "setup: installed ${npm_missing[*]} into build-npm/"
 else
   echo "setup: could not install ${npm_missing[*]} from the npm registry (see build-npm.log);" \

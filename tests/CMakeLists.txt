@@ -43,6 +43,19 @@ target_compile_options(fb_example_plugin PRIVATE ${FB_WARNINGS})
 target_compile_definitions(plugin_load_test
                            PRIVATE FB_EXAMPLE_PLUGIN="$<TARGET_FILE:fb_example_plugin>")
 add_dependencies(plugin_load_test fb_example_plugin)
+# The same plugin rebuilt with one more source file (other bytes, the same controller), for the
+# gate's test that a baseline records which build of a plugin made a run.
+add_library(fb_example_plugin_rebuilt MODULE
+            ${CMAKE_SOURCE_DIR}/examples/plugin_controller/vd_admittance.cc
+            ${CMAKE_CURRENT_SOURCE_DIR}/plugin/rebuilt_stamp.cc)
+target_link_libraries(fb_example_plugin_rebuilt PRIVATE fb_plugin)
+set_target_properties(fb_example_plugin_rebuilt PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                           VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(fb_example_plugin_rebuilt PRIVATE ${FB_WARNINGS})
+target_compile_definitions(gate_cli_test
+                           PRIVATE FB_EXAMPLE_PLUGIN="$<TARGET_FILE:fb_example_plugin>"
+                                   FB_EXAMPLE_PLUGIN_REBUILT="$<TARGET_FILE:fb_example_plugin_rebuilt>")
+add_dependencies(gate_cli_test fb_example_plugin fb_example_plugin_rebuilt)
 
 # The contract's no-allocation check counts with the program's own counting operator new.
 target_sources(controller_contract_test PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/alloc_count.cc)
@@ -75,6 +88,16 @@ add_test(NAME plugin_example
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_plugin.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
+
+# check's reports as their readers' tools see them (tests/report/check_report.sh): the HTML page
+# passes html-validate and links only to files inside its folder; the Markdown report passes
+# markdownlint-cli2. Skipped where the npm tools are not installed.
+foreach(mode html markdown)
+  add_test(NAME gate_report_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.sh ${mode}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(gate_report_${mode} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
 
 # bench --json as Google Benchmark's compare.py reads it: the ratio entries are rows of its
 # table (tests/bench_json/check_compare.sh). Skipped without libbenchmark-tools.

@@ -1,6 +1,7 @@
 // The regression gate's comparator, claims and outputs on the fixture result folders
-// tests/data/gate/run1 and run2 (hand-written metrics.json files, one run per case) and the
-// baseline tests/data/gate/baseline.json made from run1.
+// tests/data/gate/run1 and run2 (hand-written metrics.json files, one run per case, each beside a
+// stand-in scenario.resolved.json and model.xml) and the baseline tests/data/gate/baseline.json
+// made from run1 before baselines recorded inputs (schema 1); and the inputs a baseline records.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/file_text.h"
+#include "core/sha256.h"
 #include "gate/baseline.h"
 #include "gate/claims.h"
 #include "gate/report.h"
@@ -30,7 +33,7 @@ std::map<std::string, BaselineRow> Run2Rows() {
   const Baseline b = FixtureBaseline();
   const RunSet runs = Load("run2");
   std::map<std::string, BaselineRow> out;
-  for (const BaselineRow& r : CompareToBaseline(b, runs)) out[r.run + " " + r.metric] = r;
+  for (const BaselineRow& r : CompareToBaseline(b, runs, {})) out[r.run + " " + r.metric] = r;
   for (const BaselineRow& r : NewRuns({b}, runs)) out[r.run + " " + r.metric] = r;
   return out;
 }
@@ -69,11 +72,184 @@ TEST(GateResults, RejectsUnknownSchemaAndDuplicateNames) {
   EXPECT_THROW(LoadResults({Data("no-such-folder")}, LoadStrictJsonFile), InputError);
 }
 
+TEST(GateInputs, Sha256OfKnownTexts) {
+  // FIPS 180-4's one- and two-block examples (56 bytes leave no room for the length), and
+  // 1000 bytes: 15 blocks and a tail.
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(Sha256Hex(std::string(1000, 'a')),
+            "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
+}
+
+TEST(GateInputs, CanonicalFormSortsKeysAndFixesNumbers) {
+  const json a = json::parse(R"({"b": 1.0, "a": [0.1, 2, "x"], "c": {"z": null, "y": true}})");
+  EXPECT_EQ(CanonicalJson(a), R"({"a":[0.10000000000000001,2,"x"],"b":1,"c":{"y":true,"z":null}})");
+  // The same values written otherwise: other key order, 1e-1, 2.0, 1.
+  const json b = json::parse(R"({"c": {"y": true, "z": null}, "a": [1e-1, 2.0, "x"], "b": 1})");
+  EXPECT_EQ(CanonicalJson(b), CanonicalJson(a));
+  // 17 digits tell every two doubles apart: the next double above 0.1 is another text.
+  EXPECT_NE(CanonicalJson(json(std::nextafter(0.1, 1.0))), CanonicalJson(json(0.1)));
+  EXPECT_EQ(CanonicalJson(json(-0.0)), "0");
+}
+
+TEST(GateInputs, ReadFromTheRunFolderWithoutNameDescriptionOutputsOrPreset) {
+  const std::string dir = test::TempDir("gate-inputs");
+  test::WriteFile(dir + "/scenario.resolved.json",
+                  R"({"schema_version": 1, "name": "r", "description": "prose", "seed": 3,
+                      "control": {"period_s": 0.004,
+                                  "controller": {"type": "vd", "preset": "/home/me/p.json",
+                                                 "gain": 2.0}},
+                      "outputs": {"key_frames": true}})");
+  test::WriteFile(dir + "/model.xml", "<mujoco/>\n");
+  const json metrics = {{"controller",
+                         {{"type", "vd"},
+                          {"plugin", "/opt/build/libvd.so"},
+                          {"plugin_sha256", std::string(64, 'c')}}},
+                        {"context", {{"forcebench_version", "0.1.0"}, {"mujoco_version", 222}}}};
+  std::vector<std::string> missing;
+  const json in = ReadRunInputs(dir, metrics, LoadStrictJsonFile, &missing);
+  EXPECT_TRUE(missing.empty());
+  const json scenario = {
+      {"schema_version", 1},
+      {"seed", 3},
+      {"control", {{"period_s", 0.004}, {"controller", {{"type", "vd"}, {"gain", 2}}}}}};
+  EXPECT_EQ(in["scenario"], scenario);
+  EXPECT_EQ(in["scenario_sha256"], Sha256Hex(CanonicalJson(scenario)));
+  // sha256sum of "<mujoco/>\n".
+  EXPECT_EQ(in["model_sha256"], "0b0fa4b1246dbf07768880ec3b961b2eadf81cc75658a6b389f0b174ba97f40f");
+  // The plugin by its file's name: the same build elsewhere is the same controller.
+  EXPECT_EQ(
+      in["controller"],
+      json({{"type", "vd"}, {"plugin", "libvd.so"}, {"plugin_sha256", std::string(64, 'c')}}));
+  EXPECT_EQ(in["forcebench_version"], "0.1.0");
+  EXPECT_EQ(in["mujoco_version"], 222);
+  const json none = ReadRunInputs(dir + "/nothing-here", metrics, LoadStrictJsonFile, &missing);
+  EXPECT_EQ(missing, (std::vector<std::string>{"scenario.resolved.json", "model.xml"}));
+  EXPECT_FALSE(none.contains("scenario_sha256"));
+}
+
+TEST(GateInputs, DiffNamesScenarioPointersFilesControllerAndVersions) {
+  const json rec = {
+      {"scenario_sha256", std::string(64, 'a')},
+      {"scenario",
+       {{"seed", 1}, {"workpiece", {{"profile", "sine"}, {"sine_amplitude_m", 0.003}}}}},
+      {"model_sha256", std::string(64, 'b')},
+      {"controller",
+       {{"type", "vd"}, {"plugin", "libvd.so"}, {"plugin_sha256", std::string(64, 'c')}}},
+      {"forcebench_version", "0.1.0"},
+      {"mujoco_version", 222}};
+  EXPECT_TRUE(DiffInputs(rec, rec).empty());
+  json cur = rec;
+  cur["scenario_sha256"] = std::string(64, 'd');
+  cur["scenario"]["workpiece"]["profile"] = "slope";
+  cur["scenario"]["workpiece"].erase("sine_amplitude_m");
+  cur["scenario"]["task"] = {{"force_N", 20}};
+  cur["model_sha256"] = std::string(64, 'e');
+  cur["controller"]["plugin"] = "libother.so";
+  cur["controller"]["plugin_sha256"] = std::string(64, 'f');
+  cur["forcebench_version"] = "0.2.0";
+  cur.erase("mujoco_version");
+  EXPECT_EQ(DiffInputs(rec, cur),
+            (std::vector<std::string>{
+                "/task: (none) → {\"force_N\":20}", "/workpiece/profile: \"sine\" → \"slope\"",
+                "/workpiece/sine_amplitude_m: 0.003 → (none)",
+                "model.xml: sha256 bbbbbbbbbbbb… → eeeeeeeeeeee…",
+                "controller plugin: \"libvd.so\" → \"libother.so\"",
+                "controller plugin sha256: cccccccccccc… → ffffffffffff…",
+                "forcebench version: \"0.1.0\" → \"0.2.0\"", "MuJoCo version: 222 → (none)"}));
+  // A hash that differs while the stored scenarios agree (an edited file) is named by the file.
+  json edited = rec;
+  edited["scenario_sha256"] = std::string(64, '9');
+  EXPECT_EQ(
+      DiffInputs(rec, edited),
+      (std::vector<std::string>{"scenario.resolved.json: sha256 aaaaaaaaaaaa… → 999999999999…"}));
+  // A run folder without its files passes for nothing.
+  const json bare = {
+      {"controller", rec["controller"]}, {"forcebench_version", "0.1.0"}, {"mujoco_version", 222}};
+  EXPECT_EQ(DiffInputs(rec, bare),
+            (std::vector<std::string>{"scenario.resolved.json: sha256 aaaaaaaaaaaa… → (none)",
+                                      "model.xml: sha256 bbbbbbbbbbbb… → (none)"}));
+}
+
+// Inputs for each run of runs: the same stand-in scenario, model and controller.
+InputSet SameInputs(const RunSet& runs) {
+  InputSet in;
+  const json scenario = {{"seed", 1}};
+  for (const auto& [name, doc] : runs)
+    in[name] = {{"scenario", scenario},
+                {"scenario_sha256", Sha256Hex(CanonicalJson(scenario))},
+                {"model_sha256", Sha256Hex("<mujoco/>")},
+                {"controller", {{"type", "hi"}}},
+                {"forcebench_version", "0.1.0"},
+                {"mujoco_version", 222}};
+  return in;
+}
+
+TEST(GateBaseline, ARunMadeFromOtherInputsIsItsOwnVerdictAndFailsUnlessAllowed) {
+  const RunSet runs = Load("run1");
+  const InputSet in = SameInputs(runs);
+  const json doc = MakeBaseline(runs, in, {kOver}, DefaultTolerancesJson(), "d");
+  EXPECT_EQ(doc["schema_version"], 2);
+  EXPECT_EQ(doc["runs"]["worse"]["inputs"], in.at("worse"));
+  const Baseline b = ParseBaseline(doc, "b.json");
+  EXPECT_EQ(InputsWarning(b), "");
+  for (const BaselineRow& r : CompareToBaseline(b, runs, in))
+    EXPECT_EQ(r.verdict, Verdict::kPass) << r.run << " " << r.metric << " " << r.note;
+
+  InputSet changed = in;
+  changed["worse"]["scenario"]["seed"] = 2;
+  changed["worse"]["scenario_sha256"] = Sha256Hex(CanonicalJson(changed["worse"]["scenario"]));
+  CheckReport rep;
+  rep.baseline = CompareToBaseline(b, runs, changed, {"worse"});
+  ASSERT_EQ(rep.baseline.size(), 3u);  // the inputs, the outcome, the overshoot
+  const BaselineRow& c = rep.baseline[0];
+  EXPECT_EQ(c.metric, "(inputs)");
+  EXPECT_EQ(c.verdict, Verdict::kInputChanged);
+  EXPECT_EQ(c.note, "made from other inputs: /seed: 1 → 2");
+  EXPECT_EQ(SummaryLine(rep), "2 passed, 1 failed");  // the outcome and the overshoot pass
+  EXPECT_EQ(DetailLine(rep), "1 run made from other inputs (fails without --allow-input-change)");
+  rep.allow_input_change = true;
+  EXPECT_EQ(SummaryLine(rep), "3 passed, 0 failed");
+  EXPECT_EQ(DetailLine(rep), "1 run made from other inputs (allowed)");
+
+  // Runs held in memory, without folders, cannot show the inputs the baseline recorded.
+  const auto bare = CompareToBaseline(b, runs, {}, {"equal"});
+  EXPECT_EQ(bare[0].verdict, Verdict::kInputChanged);
+  EXPECT_EQ(bare[0].note.rfind("made from other inputs: scenario.resolved.json: sha256 ", 0), 0u)
+      << bare[0].note;
+
+  // baseline --update names what it records anew.
+  const Baseline after =
+      ParseBaseline(MakeBaseline(runs, changed, {kOver}, DefaultTolerancesJson(), "d"), "b.json");
+  EXPECT_EQ(DiffBaselines(b, after), (std::vector<std::string>{"worse input /seed: 1 → 2"}));
+  const std::vector<std::string> recorded = DiffBaselines(FixtureBaseline(), after);
+  EXPECT_NE(std::find(recorded.begin(), recorded.end(), "worse: inputs recorded (none before)"),
+            recorded.end());
+}
+
+TEST(GateBaseline, BaselinesWithoutInputsAreReadWithAWarning) {
+  EXPECT_EQ(FixtureBaseline().schema_version, 1);
+  EXPECT_EQ(InputsWarning(FixtureBaseline()),
+            "baseline.json: made before baselines recorded what produced each run "
+            "(schema_version 1): a run made from another scenario, model or controller passes "
+            "on matching numbers; refresh it with forcebench baseline RESULTS -o baseline.json "
+            "--update");
+  const RunSet runs = Load("run1");
+  json doc = MakeBaseline(runs, SameInputs(runs), {kOver}, DefaultTolerancesJson(), "d");
+  doc["runs"]["worse"].erase("inputs");
+  EXPECT_EQ(InputsWarning(ParseBaseline(doc, "b.json")),
+            "b.json: 1 of 12 runs record no inputs (worse): a run made from another scenario, "
+            "model or controller passes on matching numbers; refresh it with forcebench "
+            "baseline RESULTS -o b.json --update");
+}
+
 TEST(GateBaseline, MakeBaselineFromRun1ReproducesTheFixture) {
   const json fixture = LoadStrictJsonFile(Data("baseline.json"));
-  const json made = MakeBaseline(Load("run1"), {kOver, kRmse, kSigma, "/stability/verdict"},
+  const json made = MakeBaseline(Load("run1"), {}, {kOver, kRmse, kSigma, "/stability/verdict"},
                                  fixture["tolerances"], fixture["description"]);
-  EXPECT_EQ(made["runs"], fixture["runs"]);
+  EXPECT_EQ(made["runs"], fixture["runs"]);  // no inputs given, none recorded
   EXPECT_EQ(made["tolerances"], fixture["tolerances"]);
   EXPECT_EQ(made["metrics"], fixture["metrics"]);
   // /stability/verdict exists only in the schema-2 run, so only it records one.
@@ -82,7 +258,7 @@ TEST(GateBaseline, MakeBaselineFromRun1ReproducesTheFixture) {
 }
 
 TEST(GateBaseline, Run1AgainstItsOwnBaselineAllPass) {
-  const auto rows = CompareToBaseline(FixtureBaseline(), Load("run1"));
+  const auto rows = CompareToBaseline(FixtureBaseline(), Load("run1"), {});
   // Per run the outcome and 3 metrics (null ones included), and v2's stability verdict.
   EXPECT_EQ(rows.size(), 12u * (1 + 3) + 1);
   for (const BaselineRow& r : rows) EXPECT_EQ(r.verdict, Verdict::kPass) << r.run << r.metric;
@@ -136,8 +312,10 @@ TEST(GateBaseline, NullMissingNewOutcomeAndZeroAreReportedDistinctly) {
 
   const BaselineRow& fresh = rows.at("new (run)");
   EXPECT_EQ(fresh.verdict, Verdict::kNew);
-  EXPECT_FALSE(IsFailure(fresh.verdict, false));
-  EXPECT_TRUE(IsFailure(fresh.verdict, true));
+  CheckReport rules;
+  EXPECT_FALSE(rules.Fails(fresh.verdict));
+  rules.strict = true;
+  EXPECT_TRUE(rules.Fails(fresh.verdict));
 
   const BaselineRow& out = rows.at("outcome /outcome/status");
   EXPECT_EQ(out.verdict, Verdict::kFail);
@@ -164,7 +342,7 @@ TEST(GateBaseline, NullMissingNewOutcomeAndZeroAreReportedDistinctly) {
 TEST(GateBaseline, CountsAndOnly) {
   CheckReport rep;
   const RunSet runs = Load("run2");
-  rep.baseline = CompareToBaseline(FixtureBaseline(), runs);
+  rep.baseline = CompareToBaseline(FixtureBaseline(), runs, {});
   const auto fresh = NewRuns({FixtureBaseline()}, runs);
   rep.baseline.insert(rep.baseline.end(), fresh.begin(), fresh.end());
   const Counts c = rep.Count();
@@ -177,7 +355,7 @@ TEST(GateBaseline, CountsAndOnly) {
   rep.strict = true;
   EXPECT_EQ(rep.Count().failed, 12);
   // --only selects runs of the baseline and of the results.
-  const auto only = CompareToBaseline(FixtureBaseline(), runs, {"w*"});
+  const auto only = CompareToBaseline(FixtureBaseline(), runs, {}, {"w*"});
   for (const BaselineRow& r : only) EXPECT_TRUE(r.run == "within" || r.run == "worse") << r.run;
   EXPECT_EQ(only.size(), 8u);
 }
@@ -228,6 +406,26 @@ TEST(GateBaseline, BadBaselineFilesNameFileAndPointer) {
   b = good;
   b["tolerances"]["runs"]["nobody"] = json::object();
   ExpectInputError(b, "b.json: /tolerances/runs/nobody: names a run the baseline lacks");
+  b = good;
+  b["schema_version"] = 3;
+  ExpectInputError(b, "b.json: /schema_version: expected baseline schema_version 1 or 2, got 3");
+  // Inputs: only from schema 2 on, every key known, a hash of 64 hex digits.
+  b = good;
+  b["runs"]["equal"]["inputs"] = json::object();
+  ExpectInputError(b, "b.json: /runs/equal/inputs: unknown key (allowed: metrics, outcome)");
+  b["schema_version"] = 2;
+  b["runs"]["equal"]["inputs"] = {{"model_sha256", "abc"}};
+  ExpectInputError(b,
+                   "b.json: /runs/equal/inputs/model_sha256: expected a SHA-256 (64 lower-case "
+                   "hex digits), got \"abc\"");
+  b["runs"]["equal"]["inputs"] = {{"controller", {{"type", "hi"}, {"plugin_hash", "x"}}}};
+  ExpectInputError(b,
+                   "b.json: /runs/equal/inputs/controller/plugin_hash: unknown key (allowed: "
+                   "plugin, plugin_sha256, type)");
+  b["runs"]["equal"]["inputs"] = {{"scenario", "plane"}};
+  ExpectInputError(b,
+                   "b.json: /runs/equal/inputs/scenario: expected the resolved scenario (an "
+                   "object)");
   // Duplicate keys are rejected by the strict loader, with file and pointer.
   try {
     ParseStrictJson("{\"runs\": {\"a\": 1, \"a\": 2}}", "d.json");
@@ -338,7 +536,7 @@ CheckReport FixtureReport() {
   CheckReport rep;
   const RunSet runs = Load("run2");
   rep.baseline_sources = {"baseline.json"};
-  rep.baseline = CompareToBaseline(FixtureBaseline(), runs);
+  rep.baseline = CompareToBaseline(FixtureBaseline(), runs, {});
   const auto fresh = NewRuns({FixtureBaseline()}, runs);
   rep.baseline.insert(rep.baseline.end(), fresh.begin(), fresh.end());
   json doc = ClaimsDoc("over[better] < over[within]");
@@ -364,7 +562,7 @@ size_t MarkdownCells(const std::string& line) {
 TEST(GateReport, MarkdownTablesHaveOneCellPerColumn) {
   const CheckReport rep = FixtureReport();
   const std::string md = Markdown(rep);
-  EXPECT_EQ(md.rfind("## forcebench check: FAILED — ", 0), 0u) << md;
+  EXPECT_EQ(md.rfind("# forcebench check: FAILED — ", 0), 0u) << md;
   std::istringstream in(md);
   std::string line;
   size_t columns = 0, rows = 0;
@@ -384,7 +582,8 @@ TEST(GateReport, MarkdownTablesHaveOneCellPerColumn) {
   int not_pass = 0;
   for (const BaselineRow& r : rep.baseline) not_pass += r.verdict != Verdict::kPass;
   EXPECT_EQ(rows, 2u + 2u + static_cast<size_t>(not_pass));
-  EXPECT_NE(md.find("a <claim> & its \"reason\" \\| pipe"), std::string::npos);
+  // Escaped for Markdown: no HTML, no cell's end.
+  EXPECT_NE(md.find("a \\<claim> & its \"reason\" \\| pipe"), std::string::npos) << md;
 }
 
 TEST(GateReport, JUnitParsesWithTheTableCounts) {
@@ -411,6 +610,90 @@ TEST(GateReport, JUnitParsesWithTheTableCounts) {
             "testsuites " + t + " " + f + " " + s + " " + t + " " + f + " " + s + " " + t + "\n");
   EXPECT_EQ(c.failed, 11);  // the baseline's; the failing claim is expected to fail
   EXPECT_EQ(c.expected_failures, 1);
+}
+
+// Per test case of the fixture report: "classname name time | failure message | failure text |
+// system-out", as python's xml.etree reads them.
+std::map<std::string, std::vector<std::string>> JUnitCases(const CheckReport& rep) {
+  const std::string dir = test::TempDir("junit-cases");
+  test::WriteFile(dir + "/j.xml", JUnitXml(rep));
+  test::WriteFile(
+      dir + "/cases.py",
+      "import sys, xml.etree.ElementTree as E\n"
+      "for c in E.parse(sys.argv[1]).getroot().iter('testcase'):\n"
+      "    f = c.find('failure'); o = c.find('system-out')\n"
+      "    print('\\t'.join([c.get('classname') + ' ' + c.get('name'), c.get('time', '-'),\n"
+      "          f.get('message') if f is not None else '-',\n"
+      "          f.text if f is not None else '-', o.text if o is not None else '-']))\n");
+  const std::string cmd = "python3 " + dir + "/cases.py " + dir + "/j.xml > " + dir + "/out";
+  if (std::system(cmd.c_str()) != 0) return {};
+  std::map<std::string, std::vector<std::string>> out;
+  std::istringstream in(test::ReadFile(dir + "/out"));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, '\t');) cells.push_back(c);
+    out[cells[0]] = {cells.begin() + 1, cells.end()};
+  }
+  return out;
+}
+
+TEST(GateReport, JUnitCarriesTheRunTimeTheImprovementAndEachFailureOnce) {
+  const auto cases = JUnitCases(FixtureReport());
+  ASSERT_FALSE(cases.empty());
+  // worse: 10 -> 10.8 overshoot; its metrics.json's wall time is 1 s (schema 1: in /context).
+  const auto& worse = cases.at(std::string("worse ") + kOver);
+  EXPECT_EQ(worse[0], "1.000");
+  EXPECT_EQ(worse[1], "higher than the baseline by 0.8, allowed 0.7");
+  EXPECT_EQ(worse[2], std::string("worse ") + kOver +
+                          ": baseline 10, current 10.8, delta +0.8, allowed +0.7");
+  EXPECT_EQ(worse[3], "-");
+  // v2 (schema 2) keeps it in /timing: 0.2 s.
+  EXPECT_EQ(cases.at("v2 /stability/verdict")[0], "0.200");
+  // An improvement passes, and says so.
+  const auto& better = cases.at(std::string("better ") + kOver);
+  EXPECT_EQ(better[1], "-");
+  EXPECT_EQ(better[3], std::string("improved: better ") + kOver +
+                           ": baseline 10, current 9.2, delta -0.8, allowed +0.7 (better than the "
+                           "baseline beyond tolerance; refresh it with baseline --update)");
+  // A claim has no run of its own.
+  EXPECT_EQ(cases.at("c.json c")[0], "-");
+}
+
+TEST(GateReport, CheckedRunsPutFailuresFirstAndIncludeTheClaimsRuns) {
+  CheckReport rep = FixtureReport();
+  const std::vector<CheckedRun> runs = CheckedRuns(rep);
+  std::vector<std::string> names;
+  for (const CheckedRun& c : runs) names.push_back(c.run + (c.failed ? "!" : ""));
+  // Failed: better (σ), lost-metric, missing, null, outcome, v2, worse, zero; then the rest.
+  EXPECT_EQ(names, (std::vector<std::string>{"better!", "lost-metric!", "missing!", "null!",
+                                             "outcome!", "v2!", "worse!", "zero!", "equal", "new",
+                                             "override", "within", "zero-equal"}));
+  // A run only a claim reads is checked too, and a run whose inputs changed comes next.
+  rep.baseline.erase(std::remove_if(rep.baseline.begin(), rep.baseline.end(),
+                                    [](const BaselineRow& r) { return r.run == "within"; }),
+                     rep.baseline.end());
+  BaselineRow changed;
+  changed.run = "equal";
+  changed.verdict = Verdict::kInputChanged;
+  rep.allow_input_change = true;
+  rep.baseline.push_back(changed);
+  std::vector<std::string> after;
+  for (const CheckedRun& c : CheckedRuns(rep)) after.push_back(c.run);
+  EXPECT_EQ(after[8], "equal");
+  EXPECT_NE(std::find(after.begin(), after.end(), "within"), after.end());
+}
+
+TEST(GateReport, HtmlTablesHaveHeadAndBody) {
+  const std::string h = Html(FixtureReport(), {}, {});
+  auto count = [&](const std::string& s) {
+    size_t n = 0;
+    for (size_t p = h.find(s); p != std::string::npos; p = h.find(s, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(count("<table>"), 2u);
+  EXPECT_EQ(count("<thead>"), count("<table>"));
+  EXPECT_EQ(count("<tbody>"), count("<table>"));
 }
 
 TEST(GateReport, HtmlEscapesAndShowsTheVerdict) {

@@ -1,5 +1,5 @@
-// forcebench baseline RESULTS... -o FILE : record the outcome and chosen metrics of runs, with
-// a tolerance policy, as the reference a later check compares with.
+// forcebench baseline RESULTS... -o FILE : record the outcome, inputs and chosen metrics of runs,
+// with a tolerance policy, as the reference a later check compares with.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,9 +25,20 @@ int DoBaseline(const BaselineArgs& a) {
   if (exists && !a.update)
     throw InputError(a.out + ": exists; pass --update to refresh the baseline on purpose");
   gate::RunSet runs;
-  for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile))
+  std::map<std::string, std::string> folders;
+  for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile, &folders))
     if (MatchesAny(name, a.only)) runs[name] = doc;
   if (runs.empty()) throw InputError("baseline: no run matches the given patterns");
+  // What produced each run: a baseline without it could not tell a changed input from a kept one.
+  gate::InputSet inputs;
+  for (const auto& [name, doc] : runs) {
+    std::vector<std::string> missing;
+    inputs[name] = gate::ReadRunInputs(folders.at(name), doc, LoadStrictJsonFile, &missing);
+    if (!missing.empty())
+      throw InputError(folders.at(name) + ": no " + missing.front() +
+                       " beside metrics.json; a baseline records what produced each run (the "
+                       "folder forcebench run writes holds it)");
+  }
   for (const std::string& m : a.metrics) gate::CheckGatedPointer(m, "--metric", m);
 
   nlohmann::json tolerances = gate::DefaultTolerancesJson();
@@ -44,7 +55,7 @@ int DoBaseline(const BaselineArgs& a) {
     if (a.metrics.empty()) pointers = before.pointers;
   }
   if (!a.description.empty()) description = a.description;
-  nlohmann::json doc = gate::MakeBaseline(runs, pointers, tolerances, description);
+  nlohmann::json doc = gate::MakeBaseline(runs, inputs, pointers, tolerances, description);
   // With --only, the runs not selected keep their recorded values.
   if (exists && !a.only.empty())
     for (const auto& [name, r] : old_doc["runs"].items())
@@ -74,7 +85,8 @@ int DoBaseline(const BaselineArgs& a) {
 void AddBaselineCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<BaselineArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "baseline", "Record runs' outcomes and metrics, with tolerances, as a baseline file");
+      "baseline",
+      "Record runs' outcomes, metrics and what produced them, with tolerances, as a baseline file");
   cmd->add_option("results", args->results, "run folders, or folders of them (results/)")
       ->required();
   cmd->add_option("-o,--out", args->out, "the baseline file")->required();
@@ -85,8 +97,8 @@ void AddBaselineCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--only", args->only, "record only runs matching this shell pattern; repeatable");
   cmd->add_option("--description", args->description, "the baseline's description");
   cmd->add_flag("--update", args->update,
-                "refresh an existing baseline, keeping its tolerances and metric list; prints "
-                "what changed");
+                "refresh an existing baseline, keeping its tolerances and metric list, and "
+                "record the runs' inputs anew; prints what changed");
   cmd->callback([args, exit_code] { *exit_code = DoBaseline(*args); });
 }
 

@@ -6,16 +6,20 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <mutex>
 
 #include "control/plugin.h"
 #include "core/errors.h"
+#include "core/file_text.h"
+#include "core/sha256.h"
 
 namespace fb {
 namespace {
 
 std::mutex g_mutex;
-std::vector<std::string> g_loaded;  // canonical paths
+std::vector<std::string> g_loaded;            // canonical paths
+std::map<std::string, std::string> g_sha256;  // canonical path -> SHA-256 of its bytes
 
 using AbiFn = int (*)();
 using TagFn = const char* (*)();
@@ -44,6 +48,8 @@ std::vector<std::string> LoadPlugin(const std::string& path) {
   if (ec) throw InputError(path + ": cannot resolve the path (" + ec.message() + ")");
   std::lock_guard lock(g_mutex);
   if (std::find(g_loaded.begin(), g_loaded.end(), canonical) != g_loaded.end()) return {};
+  // Hashed before dlopen maps it: the bytes that identify the controller in metrics.json.
+  const std::string sha256 = Sha256Hex(FileText(canonical));
   // RTLD_LOCAL: the plugin's symbols stay its own (it carries its copy of forcebench's control
   // and core code), so two plugins cannot clash; RTLD_NOW: a missing symbol fails here.
   void* h = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -76,6 +82,7 @@ std::vector<std::string> LoadPlugin(const std::string& path) {
   for (const ControllerEntry& e : rows) names.push_back(e.name());
   RegisterControllers(std::move(rows), canonical);
   g_loaded.push_back(canonical);
+  g_sha256[canonical] = sha256;
   return names;
 }
 
@@ -117,6 +124,12 @@ std::vector<std::string> PluginPathsFromEnvironment() {
 std::vector<std::string> LoadedPlugins() {
   std::lock_guard lock(g_mutex);
   return g_loaded;
+}
+
+std::string LoadedPluginSha256(const std::string& canonical) {
+  std::lock_guard lock(g_mutex);
+  const auto it = g_sha256.find(canonical);
+  return it == g_sha256.end() ? "" : it->second;
 }
 
 }  // namespace fb

@@ -24,4 +24,8 @@ std::vector<std::string> PluginPathsFromEnvironment();
 // The canonical paths of the plugins loaded so far, in load order.
 std::vector<std::string> LoadedPlugins();
 
+// The SHA-256 (hex) of the bytes of the plugin file loaded from canonical (a path of
+// LoadedPlugins, a controller's origin), read when it was loaded; "" for any other path.
+std::string LoadedPluginSha256(const std::string& canonical);
+
 }  // namespace fb

@@ -14,7 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kBaselineSchema = 1;
+// Schema 2 records each run's inputs; schema 1 files are still read (check warns).
+constexpr int kBaselineSchema = 2;
 constexpr const char* kBaselineKind = "forcebench-baseline";
 
 double NonNegative(const json& j, const std::string& src, const std::string& at) {
@@ -52,6 +53,15 @@ BaselineRow Row(const std::string& src, const std::string& run, const std::strin
   r.run = run;
   r.metric = metric;
   return r;
+}
+
+// The run's wall time; metrics schema 1 kept it in /context.
+double WallTime(const json& doc) {
+  for (const char* p : {"/timing/wall_time_s", "/context/wall_time_s"}) {
+    const MetricValue v = Lookup(doc, p);
+    if (v.kind == MetricValue::kNumber && v.number >= 0) return v.number;
+  }
+  return -1;
 }
 
 std::string Signed(double v) { return (v > 0 ? "+" : "") + NumberText(v, 4); }
@@ -146,15 +156,17 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   OnlyKeys(doc,
            {"schema_version", "kind", "description", "made_from", "metrics", "tolerances", "runs"},
            src, "");
-  if (!doc.contains("schema_version") || doc["schema_version"] != kBaselineSchema)
+  if (!doc.contains("schema_version") || !doc["schema_version"].is_number_integer() ||
+      doc["schema_version"] < 1 || doc["schema_version"] > kBaselineSchema)
     throw InputErrorAt(
         src, "/schema_version",
-        "expected baseline schema_version " + std::to_string(kBaselineSchema) + ", got " +
+        "expected baseline schema_version 1 or " + std::to_string(kBaselineSchema) + ", got " +
             (doc.contains("schema_version") ? doc["schema_version"].dump() : std::string("none")));
   if (!doc.contains("kind") || doc["kind"] != kBaselineKind)
     throw InputErrorAt(src, "/kind", std::string("expected \"") + kBaselineKind + "\"");
   Baseline b;
   b.source = src;
+  b.schema_version = doc["schema_version"].get<int>();
   if (doc.contains("description")) {
     if (!doc["description"].is_string())
       throw InputErrorAt(src, "/description", "expected a string");
@@ -200,9 +212,16 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
   const json& runs = Object(doc, "runs", src, "");
   for (const auto& [name, rj] : runs.items()) {
     const std::string at = "/runs/" + PointerToken(name);
-    if (!rj.is_object()) throw InputErrorAt(src, at, "expected {outcome, metrics}");
-    OnlyKeys(rj, {"outcome", "metrics"}, src, at);
+    if (!rj.is_object()) throw InputErrorAt(src, at, "expected {outcome, inputs, metrics}");
+    if (b.schema_version == 1)
+      OnlyKeys(rj, {"outcome", "metrics"}, src, at);
+    else
+      OnlyKeys(rj, {"outcome", "inputs", "metrics"}, src, at);
     BaselineRun br;
+    if (rj.contains("inputs")) {
+      CheckInputs(rj["inputs"], src, at + "/inputs");
+      br.inputs = rj["inputs"];
+    }
     if (!rj.contains("outcome") || !rj["outcome"].is_string())
       throw InputErrorAt(src, at + "/outcome", "expected completed, diverged or invalid_output");
     br.outcome = rj["outcome"].get<std::string>();
@@ -226,6 +245,23 @@ Baseline ParseBaseline(const json& doc, const std::string& src) {
       throw InputErrorAt(src, "/tolerances/runs/" + PointerToken(run),
                          "names a run the baseline lacks");
   return b;
+}
+
+std::string InputsWarning(const Baseline& b) {
+  std::vector<std::string> without;
+  for (const auto& [name, r] : b.runs)
+    if (r.inputs.is_null()) without.push_back(name);
+  if (without.empty()) return "";
+  const std::string refresh =
+      ": a run made from another scenario, model or controller passes on matching numbers; "
+      "refresh it with forcebench baseline RESULTS -o " +
+      b.source + " --update";
+  if (b.schema_version == 1)
+    return b.source + ": made before baselines recorded what produced each run (schema_version 1)" +
+           refresh;
+  return b.source + ": " + std::to_string(without.size()) + " of " + std::to_string(b.runs.size()) +
+         " runs record no inputs (" + OneLine(without.front(), 60) +
+         (without.size() > 1 ? ", ..." : "") + ")" + refresh;
 }
 
 std::vector<std::string> DefaultBaselineMetrics() {
@@ -276,8 +312,9 @@ std::string DefaultBaselineDescription() {
          "not grow.";
 }
 
-json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
-                  const json& tolerances, const std::string& description) {
+json MakeBaseline(const RunSet& runs, const InputSet& inputs,
+                  const std::vector<std::string>& pointers, const json& tolerances,
+                  const std::string& description) {
   json doc;
   doc["schema_version"] = kBaselineSchema;
   doc["kind"] = kBaselineKind;
@@ -300,6 +337,8 @@ json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
     r["outcome"] = m.contains("outcome") && m["outcome"].contains("status")
                        ? m["outcome"]["status"]
                        : json("invalid_output");
+    const auto in = inputs.find(name);
+    if (in != inputs.end()) r["inputs"] = in->second;
     json vals = json::object();
     for (const std::string& p : pointers) {
       // As written in metrics.json: a count stays an integer.
@@ -325,6 +364,11 @@ std::vector<std::string> DiffBaselines(const Baseline& before, const Baseline& a
       out.push_back(name + ": added");
       continue;
     }
+    if (old->second.inputs.is_null() && !r.inputs.is_null())
+      out.push_back(name + ": inputs recorded (none before)");
+    else if (!r.inputs.is_null())
+      for (const std::string& line : DiffInputs(old->second.inputs, r.inputs))
+        out.push_back(name + " input " + line);
     if (old->second.outcome != r.outcome)
       out.push_back(name + " /outcome/status: " + old->second.outcome + " -> " + r.outcome);
     for (const auto& [ptr, v] : r.metrics) {
@@ -341,6 +385,7 @@ std::vector<std::string> DiffBaselines(const Baseline& before, const Baseline& a
 }
 
 std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs,
+                                           const InputSet& inputs,
                                            const std::vector<std::string>& only) {
   std::vector<BaselineRow> rows;
   for (const auto& [name, br] : b.runs) {
@@ -356,6 +401,22 @@ std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs
       continue;
     }
     const json& doc = it->second;
+    const double time_s = WallTime(doc);
+    const size_t first = rows.size();
+    if (!br.inputs.is_null()) {
+      const auto in = inputs.find(name);
+      const std::vector<std::string> changes =
+          DiffInputs(br.inputs, in != inputs.end() ? in->second : json::object());
+      if (!changes.empty()) {
+        BaselineRow c = Row(b.source, name, "(inputs)");
+        c.baseline = "recorded";
+        c.current = changes.size() == 1 ? "1 change" : std::to_string(changes.size()) + " changes";
+        c.verdict = Verdict::kInputChanged;
+        c.note = "made from other inputs: ";
+        for (size_t i = 0; i < changes.size(); ++i) c.note += (i ? "; " : "") + changes[i];
+        rows.push_back(c);
+      }
+    }
     BaselineRow o = Row(b.source, name, "/outcome/status");
     o.baseline = br.outcome;
     const MetricValue status = Lookup(doc, "/outcome/status");
@@ -371,6 +432,7 @@ std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs
     for (const auto& [ptr, v] : br.metrics)
       rows.push_back(
           CompareValue(b.source, name, ptr, v, Lookup(doc, ptr), b.tolerances.For(name, ptr)));
+    for (size_t i = first; i < rows.size(); ++i) rows[i].time_s = time_s;
   }
   return rows;
 }
@@ -388,6 +450,7 @@ std::vector<BaselineRow> NewRuns(const std::vector<Baseline>& baselines, const R
     r.current = ValueText(Lookup(doc, "/outcome/status"));
     r.verdict = Verdict::kNew;
     r.note = "new run, not in the baseline";
+    r.time_s = WallTime(doc);
     rows.push_back(r);
   }
   return rows;

@@ -1,5 +1,7 @@
-// Baselines: per run, its outcome and chosen metrics (JSON pointers into metrics.json), with a
-// tolerance policy, and the comparison of a run set against them (docs/reference/baseline.md).
+// Baselines: per run, its outcome, what produced it (gate/inputs.h) and chosen metrics (JSON
+// pointers into metrics.json), with a tolerance policy, and the comparison of a run set against
+// them (docs/reference/baseline.md). A run made from other inputs than the baseline's is one row
+// of verdict input-changed naming what changed, before its metrics, which are compared as well.
 //
 // A value passes when |current − baseline| ≤ abs + rel·|baseline| (numpy's isclose rule), so
 // a baseline of 0 with only a relative tolerance admits no change at all. A direction of
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "gate/inputs.h"
 #include "gate/results.h"
 #include "gate/verdict.h"
 
@@ -37,11 +40,13 @@ struct TolerancePolicy {
 
 struct BaselineRun {
   std::string outcome;                            // /outcome/status
+  nlohmann::json inputs;                          // what produced it; null when not recorded
   std::map<std::string, nlohmann::json> metrics;  // pointer -> number, string or null
 };
 
 struct Baseline {
-  std::string source;  // the file, for messages
+  std::string source;      // the file, for messages
+  int schema_version = 2;  // 1: made before baselines recorded inputs
   std::string description;
   // The pointers the baseline records, where a run's metrics hold them (/metrics in the file):
   // baseline --update records them again, so a pointer the metrics gain later (schema 2's
@@ -51,28 +56,37 @@ struct Baseline {
   std::map<std::string, BaselineRun> runs;
 };
 
-// Parses a baseline document; throws InputError "<source>: <pointer>: ..." on anything
-// unknown, missing, mistyped or under /timing or /context.
+// Parses a baseline document of schema 1 or 2; throws InputError "<source>: <pointer>: ..." on
+// anything unknown, missing, mistyped or under /timing or /context.
 Baseline ParseBaseline(const nlohmann::json& doc, const std::string& source);
+
+// "" when every run of b records its inputs; else the one line check warns with: without them,
+// a run made from another scenario, model or controller passes on matching numbers.
+std::string InputsWarning(const Baseline& b);
 
 // The metrics a new baseline records, and the policy it starts with (documented in the file).
 std::vector<std::string> DefaultBaselineMetrics();
 nlohmann::json DefaultTolerancesJson();
 std::string DefaultBaselineDescription();
 
-// A baseline document for runs: each run's outcome and those of pointers it holds (a pointer
-// a document lacks, such as /stability/verdict before metrics schema 2, is left out), the
-// context of the first run, and tolerances (a "tolerances" object as in the file).
-nlohmann::json MakeBaseline(const RunSet& runs, const std::vector<std::string>& pointers,
+// A baseline document for runs: each run's outcome, its inputs (when inputs holds them) and those
+// of pointers it holds (a pointer a document lacks, such as /stability/verdict before metrics
+// schema 2, is left out), the context of the first run, and tolerances (a "tolerances" object as
+// in the file).
+nlohmann::json MakeBaseline(const RunSet& runs, const InputSet& inputs,
+                            const std::vector<std::string>& pointers,
                             const nlohmann::json& tolerances, const std::string& description);
 
-// What changed between two baselines, one line per run or value, for --update.
+// What changed between two baselines, one line per run, value or input, for --update.
 std::vector<std::string> DiffBaselines(const Baseline& before, const Baseline& after);
 
-// Compares runs against the baseline: per baseline run its outcome and every metric; a run
-// missing from runs is one failing row. only: shell patterns on run names; when not empty,
-// only matching runs of the baseline are considered. Runs the baseline lacks: NewRuns.
+// Compares runs against the baseline: per baseline run its inputs (when the baseline records
+// them: a run inputs lacks counts as one whose files are all missing), its outcome and every
+// metric; a run missing from runs is one failing row. only: shell patterns on run names; when
+// not empty, only matching runs of the baseline are considered. Runs the baseline lacks:
+// NewRuns.
 std::vector<BaselineRow> CompareToBaseline(const Baseline& b, const RunSet& runs,
+                                           const InputSet& inputs,
                                            const std::vector<std::string>& only = {});
 
 // The runs (matching only) that none of the baselines holds, as rows of verdict kNew.

@@ -1,5 +1,6 @@
 #include "gate/claims.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -153,6 +154,8 @@ std::vector<ClaimRow> EvaluateClaims(const Claims& c, const RunSet& runs) {
     r.section = cl.section;
     r.text = cl.text;
     r.expr = cl.relation_text;
+    for (const auto& [run, pointer] : References(cl.relation))
+      if (std::find(r.runs.begin(), r.runs.end(), run) == r.runs.end()) r.runs.push_back(run);
     const RelationResult res = Evaluate(cl.relation, runs);
     r.values = RelationValues(cl.relation, res);
     if (cl.expected_to_fail) {

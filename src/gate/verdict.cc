@@ -16,18 +16,22 @@ const char* VerdictName(Verdict v) {
       return "xfail";
     case Verdict::kUnexpectedPass:
       return "XPASS";
+    case Verdict::kInputChanged:
+      return "input-changed";
   }
   return "?";
 }
 
-bool IsFailure(Verdict v, bool strict) {
-  return v == Verdict::kFail || (strict && v == Verdict::kNew);
+bool CheckReport::Fails(Verdict v) const {
+  return v == Verdict::kFail || (strict && v == Verdict::kNew) ||
+         (!allow_input_change && v == Verdict::kInputChanged);
 }
 
 Counts CheckReport::Count() const {
   Counts c;
   auto add = [&](Verdict v) {
-    if (IsFailure(v, strict)) {
+    if (v == Verdict::kInputChanged) ++c.input_changed;
+    if (Fails(v)) {
       ++c.failed;
       if (v == Verdict::kNew) ++c.fresh;
       return;
@@ -49,6 +53,9 @@ Counts CheckReport::Count() const {
         break;
       case Verdict::kExpectedFail:
         ++c.expected_failures;
+        break;
+      case Verdict::kInputChanged:  // allowed
+        ++c.passed;
         break;
       case Verdict::kFail:
         break;

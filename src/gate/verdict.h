@@ -14,9 +14,9 @@ enum class Verdict {
   kNew,             // a run the baseline does not know: fails only with strict
   kExpectedFail,    // a claim marked expected-to-fail that fails (reported, not counted)
   kUnexpectedPass,  // a claim marked expected-to-fail that holds: passes, the mark is stale
+  kInputChanged,    // the run was made from other inputs than the baseline's: fails unless allowed
 };
-const char* VerdictName(Verdict v);  // pass, improved, FAIL, new, xfail, XPASS
-bool IsFailure(Verdict v, bool strict);
+const char* VerdictName(Verdict v);  // pass, improved, FAIL, new, xfail, XPASS, input-changed
 
 struct BaselineRow {
   std::string source;  // the baseline file
@@ -24,7 +24,8 @@ struct BaselineRow {
   std::string metric;  // JSON pointer, /outcome/status for the outcome
   std::string baseline, current, delta, delta_pct, allowed;  // as printed
   Verdict verdict = Verdict::kPass;
-  std::string note;  // why, for anything but a plain pass
+  std::string note;    // why, for anything but a plain pass
+  double time_s = -1;  // the run's wall time (metrics.json /timing/wall_time_s); -1: unknown
 };
 
 struct ClaimRow {
@@ -35,18 +36,23 @@ struct ClaimRow {
   std::string expr;     // the relation as written
   std::string values;   // the relation with numbers, e.g. "0.32 < 20.85 < 57.48"
   Verdict verdict = Verdict::kPass;
-  std::string note;  // the expected-to-fail reason, or what was missing
+  std::string note;               // the expected-to-fail reason, or what was missing
+  std::vector<std::string> runs;  // the runs the relation reads, in order, each once
 };
 
 struct Counts {
-  int passed = 0, failed = 0, improved = 0, fresh = 0, expected_failures = 0, unexpected_passes = 0;
+  int passed = 0, failed = 0, improved = 0, fresh = 0, expected_failures = 0, unexpected_passes = 0,
+      input_changed = 0;
 };
 
 struct CheckReport {
   std::vector<std::string> baseline_sources, claims_sources;
   std::vector<BaselineRow> baseline;
   std::vector<ClaimRow> claims;
-  bool strict = false;  // new runs fail
+  bool strict = false;              // new runs fail
+  bool allow_input_change = false;  // runs whose inputs changed pass (their metrics still count)
+  // Whether a row of this verdict fails the check under these rules.
+  bool Fails(Verdict v) const;
   Counts Count() const;
   bool Passed() const { return Count().failed == 0; }
 };

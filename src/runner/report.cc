@@ -6,6 +6,7 @@
 #include <cmath>
 #include <variant>
 
+#include "control/plugin_loader.h"
 #include "control/registry.h"
 #include "core/build_info.h"
 #include "metrics/force_metrics.h"
@@ -143,7 +144,11 @@ ordered_json MetricsJson(const Scenario& s, const RunResult& r, int substeps,
     ctl["preset_scaled"] = sc;
   }
   const ControllerEntry* entry = FindController(s.controller.type);
-  if (entry->origin != "built-in") ctl["plugin"] = entry->origin;
+  if (entry->origin != "built-in") {
+    ctl["plugin"] = entry->origin;
+    // A rebuilt plugin keeps its path: its bytes tell the builds apart (a baseline compares it).
+    ctl["plugin_sha256"] = LoadedPluginSha256(entry->origin);
+  }
   for (const auto& [k, v] : entry->derived(s.controller.config, T))
     std::visit([&, key = k](auto x) { ctl[key] = x; }, v);
   m["controller"] = ctl;

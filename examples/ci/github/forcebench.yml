@@ -13,7 +13,8 @@
 # The job builds forcebench from source in a Debian 12 container, installs it, builds the
 # plugin, runs the controller contract and the scenarios with --plugin, checks the results
 # against the baseline and the claims, writes the Markdown report to the job summary and
-# uploads the report folder (JUnit XML, Markdown, HTML with the runs' contact sheets).
+# uploads the report folder (JUnit XML, Markdown, HTML with a copy of every image it shows: the
+# checked runs' contact sheets, failed runs first).
 name: forcebench
 
 on:
@@ -69,7 +70,7 @@ jobs:
       - name: Check against the baseline and the claims
         run: |
           forcebench check results --baseline "$BASELINE" --claims "$CLAIMS" --brief \
-            --junit report/junit.xml --markdown report/summary.md --html report/index.html
+            --junit report/junit.xml --markdown report/summary.md --html report
 
       - name: Job summary
         if: always()
@@ -81,7 +82,5 @@ jobs:
         uses: actions/upload-artifact@v4
         with:
           name: forcebench-report
-          path: |
-            report/
-            results/*/contact_sheet.png
+          path: report/
           if-no-files-found: ignore

@@ -13,8 +13,8 @@
 # The job builds forcebench from source in a Debian 12 container, installs it, builds the
 # plugin, runs the controller contract and the scenarios with --plugin and checks the results
 # against the baseline and the claims. The JUnit file shows in the merge request's test report;
-# the report folder (JUnit XML, Markdown, HTML with the runs' contact sheets) is kept among the
-# job's artifacts.
+# the report folder (JUnit XML, Markdown, HTML with a copy of every image it shows: the checked
+# runs' contact sheets, failed runs first) is kept among the job's artifacts.
 variables:
   FORCEBENCH_GIT: ""
   FORCEBENCH_REF: ""
@@ -43,11 +43,10 @@ forcebench-gate:
     - forcebench --plugin "$PLUGIN" run "$SCENARIOS" --out results
     - >-
       forcebench check results --baseline "$BASELINE" --claims "$CLAIMS" --brief
-      --junit report/junit.xml --markdown report/summary.md --html report/index.html
+      --junit report/junit.xml --markdown report/summary.md --html report
   artifacts:
     when: always
     paths:
       - report/
-      - results/*/contact_sheet.png
     reports:
       junit: report/junit.xml
