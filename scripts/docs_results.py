@@ -307,12 +307,13 @@ def parse_check_markdown(path):
     with open(path) as f:
         for line in f:
             line = line.rstrip("\n")
-            if line.startswith("### "):
-                on = line == "### Claims"
+            if line.startswith("#"):
+                on = line == "## Claims"
                 continue
             if not on or not line.startswith("| ") or line.startswith("| verdict "):
                 continue
-            cells = [c.strip().replace("\\|", "|")
+            # check escapes | \ < * _ ` in text cells (and | in code spans) with a backslash.
+            cells = [re.sub(r"\\([|\\<*_`])", r"\1", c.strip())
                      for c in re.split(r"(?<!\\)\|", line)[1:-1]]
             if len(cells) != 5:
                 raise InputError("%s: unexpected claims row: %s" % (path, line))
@@ -692,8 +693,8 @@ def page_arm(inp):
         p.add("## The arm against the slider\n\n" + para(
             "Each run of this suite beside the same run on the slider ([Simulation on the "
             "slider](simulation.md)); the arm's own claims bound how far the two may lie "
-            "apart. `forcebench compare results results --prefix sim-arm- sim-slider-` prints "
-            "the same comparison with the differences.") + "\n" + table(
+            "apart. `forcebench compare results results --prefix sim-slider- sim-arm-` prints "
+            "the same comparison with the differences, arm − slider.") + "\n" + table(
                 ["run", "overshoot % arm", "overshoot % slider", "RMSE N arm", "RMSE N slider",
                  "max error N arm", "max error N slider"], rows))
     p.add(claims_block(suite, inp.claims[suite],
@@ -1261,7 +1262,10 @@ def bench_page(out, docs):
         "least disturbed round.",
     ])
     t += "\n" + para("The command prints the same table; `--json FILE` writes it in Google "
-                     "Benchmark's JSON layout:") + "\n```sh\n%s\n```\n" % st["command"]
+                     "Benchmark's JSON layout, where each run's ratio entry carries the median "
+                     "ratio as its real and CPU time, so that Google Benchmark's `compare.py "
+                     "benchmarks OLD.json NEW.json` compares two machines or builds entry by "
+                     "entry:") + "\n```sh\n%s\n```\n" % st["command"]
     path = os.path.join(docs, "performance", "index.md")
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
