@@ -90,9 +90,16 @@ function(fb_module name)
   target_link_libraries(fb_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-fb_module(core)
+fb_module(core DEPS ${CMAKE_DL_LIBS})
 target_sources(fb_core PRIVATE ${FB_REVISION_CC})
 add_dependencies(fb_core fb_git_revision)
+# The data paths' resolver (core/data_paths.h): where data lies in an installation (relative to
+# its prefix) and in this build tree.
+target_compile_definitions(
+  fb_core PRIVATE FB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FB_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                  FB_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
+                  FB_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+                  FB_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 fb_module(control DEPS fb_core Eigen3::Eigen ${CMAKE_DL_LIBS})
 # A controller plugin (control/plugin.h) links these two into its shared library: they are
 # built position-independent for that.
@@ -110,10 +117,6 @@ fb_module(gate DEPS fb_core nlohmann_json::nlohmann_json)
 fb_module(runner DEPS fb_core fb_control fb_sensing fb_scenario fb_plant fb_metrics fb_record)
 fb_module(sweep DEPS fb_core fb_scenario fb_runner)
 fb_module(tune DEPS fb_core fb_scenario fb_runner fb_sweep NLopt::nlopt Threads::Threads)
-target_compile_definitions(fb_plant PRIVATE FB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
-                                           FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
-target_compile_definitions(fb_scenario PRIVATE FB_PRESETS_DIR="${CMAKE_SOURCE_DIR}/scenarios/presets"
-                                              FB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
 # Rendering is a module opened only when a run renders (record/render_module.h): OSMesa and its
 # libLLVM cost tens of megabytes of resident memory once mapped, so nothing else links them. The
@@ -121,7 +124,6 @@ target_compile_definitions(fb_scenario PRIVATE FB_PRESETS_DIR="${CMAKE_SOURCE_DI
 # holds the pure helpers it needs and calls the program's MuJoCo error guard through its Host
 # table.
 target_link_libraries(fb_record PUBLIC mujoco::mujoco ${CMAKE_DL_LIBS})
-target_compile_definitions(fb_record PRIVATE FB_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 if(FB_HAVE_RENDER)
   file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/record/render/*.cc)
   add_library(fb_render MODULE ${render_srcs}
@@ -142,9 +144,6 @@ if(FB_HAVE_RENDER)
   endif()
   add_dependencies(fb_record fb_render)
   target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=1)
-  target_compile_definitions(
-    fb_record PRIVATE FB_RENDER_MODULE_BUILD="$<TARGET_FILE:fb_render>"
-                      FB_RENDER_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/libforcebench_render.so")
   install(TARGETS fb_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 else()
   target_compile_definitions(fb_record PUBLIC FB_HAVE_RENDER=0)
@@ -176,8 +175,10 @@ add_executable(forcebench ${cli_srcs})
 target_link_libraries(forcebench PRIVATE fb_library CLI11::CLI11)
 target_compile_options(forcebench PRIVATE ${FB_WARNINGS})
 
-# cmake --install: the CLI, the static libraries with their headers, the models, and a CMake
-# package (find_package(forcebench) -> forcebench::forcebench).
+# cmake --install: the CLI, the static libraries with their headers, the data (models, presets,
+# the shipped suites, the plotting scripts) and a CMake package (find_package(forcebench) ->
+# forcebench::forcebench). Everything is found relative to the installed files
+# (core/data_paths.h), so the prefix may be moved.
 install(TARGETS forcebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fb_core fb_control fb_sensing fb_metrics fb_scenario fb_plant fb_record fb_runner
                 fb_gate fb_sweep fb_tune fb_library fb_plugin
@@ -186,19 +187,36 @@ install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench
         FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "validation" EXCLUDE)
 install(FILES ${CMAKE_BINARY_DIR}/generated/core/build_info.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forcebench/core)
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/models)
-install(DIRECTORY scenarios/presets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench/presets)
-install(EXPORT forcebenchTargets NAMESPACE forcebench::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+set(FB_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/forcebench)
+install(DIRECTORY models/ DESTINATION ${FB_DATA_DESTINATION}/models)
+install(DIRECTORY scenarios/presets/ DESTINATION ${FB_DATA_DESTINATION}/presets)
+install(DIRECTORY scenarios/ DESTINATION ${FB_DATA_DESTINATION}/scenarios
+        PATTERN presets EXCLUDE)
+install(PROGRAMS scripts/plot_runs.py scripts/plot_sweep.py
+        DESTINATION ${FB_DATA_DESTINATION}/scripts)
+
+# The package, twice: installed (lib/cmake/forcebench/, the targets of the install tree) and in
+# this build folder (CMAKE_PREFIX_PATH=build: the build tree's targets and headers, its data in
+# the source tree), from one template.
 include(CMakePackageConfigHelpers)
+set(FB_PACKAGE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+install(EXPORT forcebenchTargets NAMESPACE forcebench:: DESTINATION ${FB_PACKAGE_DESTINATION})
+export(EXPORT forcebenchTargets NAMESPACE forcebench::
+       FILE ${CMAKE_BINARY_DIR}/forcebenchTargets.cmake)
+configure_package_config_file(scripts/forcebenchConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/package-install/forcebenchConfig.cmake
+                              INSTALL_DESTINATION ${FB_PACKAGE_DESTINATION})
 configure_package_config_file(scripts/forcebenchConfig.cmake.in
                               ${CMAKE_BINARY_DIR}/forcebenchConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+                              INSTALL_DESTINATION . INSTALL_PREFIX ${CMAKE_BINARY_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/forcebenchConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_BINARY_DIR}/forcebenchConfig.cmake
+configure_file(scripts/forcebench_package.cc.in ${CMAKE_BINARY_DIR}/forcebench_package.cc.in
+               COPYONLY)
+install(FILES ${CMAKE_BINARY_DIR}/package-install/forcebenchConfig.cmake
               ${CMAKE_BINARY_DIR}/forcebenchConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forcebench)
+              scripts/forcebench_package.cc.in
+        DESTINATION ${FB_PACKAGE_DESTINATION})
 
 if(FB_BUILD_TESTS)
   enable_testing()

@@ -15,8 +15,8 @@
 #                    is a row of the page with its type, and every row occurs in a run
 #   timeseries.md    the columns of those runs' timeseries.csv are the page's rows, and back
 #   results.md       every file those runs wrote is a row of the page
-#   environment.md   the variables the code reads (getenv in src/) and the scripts' own
-#                    FORCEBENCH_* variables are the page's rows, and back
+#   environment.md   the variables the code reads (getenv or a "FORCEBENCH_*" literal in src/)
+#                    and the scripts' own FORCEBENCH_* variables are the page's rows, and back
 #   exit-codes.md    every kExit* value of src/core/errors.h (and 128 + signal) is a row
 #   preset.md, claims.md, baseline.md
 #                    every key the loader accepts is a row, its fixed values are named, and
@@ -430,10 +430,13 @@ refcheck metrics "$ref/metrics-json.md" "$render" "$runs"
 refcheck timeseries "$ref/timeseries.md" "$runs"
 refcheck results "$ref/results.md" "$runs"
 
-# Environment: what src/ reads with getenv("NAME"), and the FORCEBENCH_* names of scripts/.
+# Environment: what src/ reads with getenv("NAME") or names as a "FORCEBENCH_*" literal (the
+# data paths' overrides are a table in src/core/data_paths.cc), and the FORCEBENCH_* names of
+# scripts/.
 mapfile -t env_names < <(
   {
     grep -rhoE 'getenv\("[A-Z_]+"' "$root/src" | sed -E 's/getenv\("//; s/"$//'
+    grep -rhoE '"FORCEBENCH_[A-Z_]+"' "$root/src" | tr -d '"'
     grep -rhoE 'FORCEBENCH_[A-Z_]+' "$root/scripts"
   } | sort -u
 )

@@ -61,8 +61,9 @@ if(CLANG_FORMAT)
                    -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
 endif()
 
-# The installed package: a program outside the tree builds against find_package(forcebench),
-# runs a scenario through the public header and agrees with the installed CLI.
+# The package away from its trees: the build-tree package builds the plugin example; an install
+# moved to another folder, with the source and build trees hidden, builds and runs the library
+# example and the plugin (key frames, a sweep's figure, bench) to the build tree's results.
 add_test(NAME install_and_use
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
@@ -85,7 +86,7 @@ set_tests_properties(gate PROPERTIES TIMEOUT 900 FIXTURES_SETUP suite_results)
 set_tests_properties(paper_exp_claims_test PROPERTIES FIXTURES_REQUIRED suite_results
                      ENVIRONMENT FORCEBENCH_SUITE_RESULTS=${CMAKE_BINARY_DIR}/gate/results)
 # The longest tests start first under ctest -j, beside the short ones, instead of last.
-set_tests_properties(gate plugin_example PROPERTIES COST 1000)
+set_tests_properties(gate plugin_example install_and_use PROPERTIES COST 1000)
 
 # The documentation as a reader meets it (scripts/check_docs.sh): the site builds with mkdocs
 # --strict, markdownlint, every relative link resolves, every sh block a reader copies is marked,

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "core/patterns.h"
 #include "core/spawn.h"
@@ -20,15 +21,15 @@ namespace {
 // plate, the arm on the clamped tape (shortened as scenarios/tune/ shortens it: contact 0-10 s,
 // tracking 10-22 s).
 struct DefaultRun {
-  const char* file;
+  const char* file;  // in the shipped suites' folder
   const char* run;
   std::vector<std::string> sets;
 };
 const std::vector<DefaultRun>& Defaults() {
   static const std::vector<DefaultRun> kDefaults = {
-      {"scenarios/paper-sim/plane.json", "sim-slider-plane-dahi-exp", {}},
-      {"scenarios/arm-sim/sine.json", "sim-arm-sine-dahi-exp", {}},
-      {"scenarios/paper-exp/clamped.json",
+      {"paper-sim/plane.json", "sim-slider-plane-dahi-exp", {}},
+      {"arm-sim/sine.json", "sim-arm-sine-dahi-exp", {}},
+      {"paper-exp/clamped.json",
        "exp-clamped-dahi-exp",
        {"/task/duration_s=22", "/task/tracking_start_s=10"}},
   };
@@ -120,16 +121,23 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
       for (Scenario& s : LoadAll(paths, sets, only)) jobs.push_back({std::move(s), sets});
     };
     if (args->scenarios.empty()) {
+      // The shipped suites of the installation or source tree this binary belongs to.
+      const std::string suites = DataPath(Data::kSuites);
+      if (suites.empty())
+        throw InputError(DataNotFound(Data::kSuites) +
+                         "; forcebench bench without scenarios benches their runs (or name "
+                         "scenarios)");
       for (const DefaultRun& d : Defaults()) {
-        if (!std::filesystem::is_regular_file(d.file))
-          throw InputError(std::string(d.file) +
-                           ": not found; forcebench bench without scenarios benches the shipped "
-                           "suites' runs from the source folder (or name scenarios)");
+        const std::string file = suites + "/" + d.file;
+        if (!std::filesystem::is_regular_file(file))
+          throw InputError(file +
+                           ": not found; forcebench bench without scenarios benches the "
+                           "shipped suites' runs (or name scenarios)");
         std::vector<std::string> sets = d.sets;
         sets.insert(sets.end(), args->sets.begin(), args->sets.end());
         if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
         // --only picks among the default runs (none given: all three).
-        if (MatchesAny(d.run, args->only)) add({d.file}, sets, {d.run});
+        if (MatchesAny(d.run, args->only)) add({file}, sets, {d.run});
       }
       if (jobs.empty()) {
         std::string names;

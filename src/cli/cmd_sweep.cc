@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "core/stop_signal.h"
 #include "record/output_check.h"
@@ -49,12 +50,15 @@ std::string SelfPath() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
-// The sweep's figure, by scripts/plot_sweep.py of the source tree this binary was built in
-// (build/forcebench -> scripts/plot_sweep.py), with Debian's matplotlib.
+// The sweep's figure, by plot_sweep.py of the installation or source tree this binary belongs
+// to (core/data_paths.h), with Debian's matplotlib.
 void Plot(const SweepFolder& f, bool quiet) {
-  const std::string script =
-      (std::filesystem::path(SelfPath()).parent_path().parent_path() / "scripts/plot_sweep.py")
-          .string();
+  const std::string scripts = DataPath(Data::kScripts);
+  if (scripts.empty()) {
+    std::fprintf(stderr, "forcebench: no figure: %s\n", DataNotFound(Data::kScripts).c_str());
+    return;
+  }
+  const std::string script = scripts + "/plot_sweep.py";
   if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
     std::fprintf(stderr, "forcebench: no figure: needs /usr/bin/python3 and %s\n", script.c_str());
     return;

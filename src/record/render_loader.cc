@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "plant/mujoco/mujoco_guard.h"
 #include "record/key_frames.h"
@@ -29,28 +30,6 @@ const char* const kNotBuiltFrames =
     "were not found at build time); install libosmesa6-dev and liblodepng-dev, rebuild, and run "
     "again, or run without --frames/--video";
 
-// Where the module may be, first match wins: $FORCEBENCH_RENDER_MODULE alone when it is set;
-// otherwise beside the executable (the build tree), in the install's library folder relative
-// to the executable (a moved install), in this build's tree, in the configured install prefix.
-std::vector<std::string> Candidates() {
-  if (const char* env = std::getenv("FORCEBENCH_RENDER_MODULE"); env != nullptr && *env != '\0')
-    return {env};
-  std::vector<std::string> out;
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    out.push_back((exe.parent_path() / kModuleFile).string());
-    out.push_back((exe.parent_path().parent_path() / FB_INSTALL_LIBDIR / kModuleFile).string());
-  }
-#ifdef FB_RENDER_MODULE_BUILD
-  out.push_back(FB_RENDER_MODULE_BUILD);
-#endif
-#ifdef FB_RENDER_MODULE_INSTALL
-  out.push_back(FB_RENDER_MODULE_INSTALL);
-#endif
-  return out;
-}
-
 const Host kHost{&detail::RunGuarded, &WriteFileAtomic};
 
 struct Loaded {
@@ -64,35 +43,33 @@ Loaded Open() {
     l.why = kNotBuilt;
     return l;
   }
-  const std::vector<std::string> paths = Candidates();
-  const bool chosen = paths.size() == 1;  // by FORCEBENCH_RENDER_MODULE
-  std::string tried;
-  for (const std::string& path : paths) {
-    std::error_code ec;
-    if (!chosen && !std::filesystem::exists(path, ec)) {
-      tried += (tried.empty() ? "" : ", ") + path;
-      continue;
-    }
-    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (h == nullptr) {
-      const char* e = dlerror();
-      l.why = std::string("the rendering module cannot be loaded: ") + (e ? e : path);
-      return l;
-    }
-    const auto entry = reinterpret_cast<ModuleEntry>(dlsym(h, kModuleEntry));
-    if (entry == nullptr) {
-      l.why = "the rendering module cannot be loaded: " + path + " has no " + kModuleEntry;
-      return l;
-    }
-    l.module = entry(kModuleAbi, BuildIdentity().c_str(), &kHost);
-    if (l.module == nullptr)
-      l.why = "the rendering module cannot be loaded: " + path +
-              " belongs to another forcebench build (this one is " + BuildIdentity() + ")";
-    return l;  // the handle stays open for the life of the process
+  // FORCEBENCH_RENDER_MODULE, or the installation's library folder, or the build folder.
+  const std::string path = DataPath(Data::kRenderModule);
+  if (path.empty()) {
+    l.why = "the rendering module cannot be loaded: " + DataNotFound(Data::kRenderModule);
+    return l;
   }
-  l.why = std::string("the rendering module cannot be loaded: ") + kModuleFile + " is in none of " +
-          tried;
-  return l;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    l.why = "the rendering module cannot be loaded: " + path + " does not exist";
+    return l;
+  }
+  void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (h == nullptr) {
+    const char* e = dlerror();
+    l.why = std::string("the rendering module cannot be loaded: ") + (e ? e : path);
+    return l;
+  }
+  const auto entry = reinterpret_cast<ModuleEntry>(dlsym(h, kModuleEntry));
+  if (entry == nullptr) {
+    l.why = "the rendering module cannot be loaded: " + path + " has no " + kModuleEntry;
+    return l;
+  }
+  l.module = entry(kModuleAbi, BuildIdentity().c_str(), &kHost);
+  if (l.module == nullptr)
+    l.why = "the rendering module cannot be loaded: " + path +
+            " belongs to another forcebench build (this one is " + BuildIdentity() + ")";
+  return l;  // the handle stays open for the life of the process
 }
 
 const Loaded& Get() {
@@ -108,8 +85,7 @@ const Module& Require() {
   if (l.module != nullptr) return *l.module;
   if (!FB_HAVE_RENDER) throw InputError(kNotBuiltFrames);
   throw InputError("/outputs/frames: " + l.why +
-                   "; install it beside the forcebench executable or name it with "
-                   "FORCEBENCH_RENDER_MODULE, or run without --frames/--video");
+                   "; name it with FORCEBENCH_RENDER_MODULE, or run without --frames/--video");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "core/patterns.h"
 #include "core/text.h"
@@ -234,7 +235,9 @@ Preset FindPreset(const Context& cx, const ScenarioSchema& schema, const std::st
   if (!FindNamedPreset(schema.controllers, ref, controller, mode, &p))
     cx.Fail(ptr, "no preset " + Quoted(ref) + " for controller \"" + controller + "\"" +
                      (mode.empty() ? "" : " in mode \"" + mode + "\"") +
-                     " (forcebench list shows the presets)");
+                     " (forcebench list shows the presets" +
+                     (ShippedPresetsDir().empty() ? "; " + DataNotFound(Data::kPresets) : "") +
+                     ")");
   return p;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "core/text.h"
 #include "scenario/json_strict.h"
@@ -17,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr const char* kInstalledPresets = "share/forcebench/presets";
 constexpr const char* kRuleForce = "1/f_d";
 constexpr const char* kRuleEq43 = "eq43";
 constexpr const char* kRuleSigmaMax = "1/sigma_max";
@@ -266,17 +266,7 @@ Preset LoadPresetFile(const std::string& path, const std::vector<SectionType>& c
   return ReadPresetJson(LoadStrictJsonFile(path), path, controllers);
 }
 
-std::string ShippedPresetsDir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = exe.parent_path().parent_path() / kInstalledPresets;
-    if (fs::is_directory(beside, ec)) return beside.string();
-  }
-  const std::string installed = FB_INSTALL_PREFIX "/" + std::string(kInstalledPresets);
-  if (fs::is_directory(installed, ec)) return installed;
-  return FB_PRESETS_DIR;
-}
+std::string ShippedPresetsDir() { return DataPath(Data::kPresets); }
 
 std::vector<std::string> PresetSearchPath() {
   std::vector<std::string> dirs;
@@ -289,7 +279,8 @@ std::vector<std::string> PresetSearchPath() {
     rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
   }
   const std::string shipped = ShippedPresetsDir();
-  if (std::find(dirs.begin(), dirs.end(), shipped) == dirs.end()) dirs.push_back(shipped);
+  if (!shipped.empty() && std::find(dirs.begin(), dirs.end(), shipped) == dirs.end())
+    dirs.push_back(shipped);
   return dirs;
 }
 

@@ -39,12 +39,12 @@ Preset ReadPresetJson(const nlohmann::json& doc, const std::string& source,
                       const std::vector<SectionType>& controllers);
 Preset LoadPresetFile(const std::string& path, const std::vector<SectionType>& controllers);
 
-// The shipped presets' folder: <prefix>/share/forcebench/presets of the installation the
-// running program belongs to (found from its own path, then from the install prefix it was
-// built for); else the source tree's scenarios/presets.
+// The shipped presets' folder (core/data_paths.h): share/forcebench/presets of the installation
+// the running code belongs to, or the source tree's scenarios/presets in a build-tree run; ""
+// when there is neither.
 std::string ShippedPresetsDir();
 // The folders searched for a preset named in a scenario, first match wins: the entries of
-// $FORCEBENCH_PRESET_PATH (':'-separated), then the shipped folder.
+// $FORCEBENCH_PRESET_PATH (':'-separated), then the shipped folder (when there is one).
 std::vector<std::string> PresetSearchPath();
 // Puts dir (made absolute) first in $FORCEBENCH_PRESET_PATH of this process, so that the
 // workers it starts search it too (--presets DIR). Throws InputError if dir is not a folder.

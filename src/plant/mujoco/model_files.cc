@@ -8,34 +8,18 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/data_paths.h"
 #include "core/errors.h"
 #include "core/text.h"
 
 namespace fb {
-namespace {
-
-constexpr const char* kInstalledModels = "share/forcebench/models";
-
-}  // namespace
-
-std::string ModelsDir() {
-  const char* env = std::getenv("FORCEBENCH_MODELS");
-  if (env && *env) return env;
-  // An installed forcebench: <prefix>/bin/forcebench next to <prefix>/share/forcebench/models.
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path beside = exe.parent_path().parent_path() / kInstalledModels;
-    if (std::filesystem::is_directory(beside, ec)) return beside.string();
-  }
-  if (std::filesystem::is_directory(FB_INSTALL_PREFIX "/" + std::string(kInstalledModels), ec))
-    return FB_INSTALL_PREFIX "/" + std::string(kInstalledModels);
-  return FB_MODELS_DIR;
-}
+std::string ModelsDir() { return DataPath(Data::kModels); }
 
 std::string ReadModelFile(const std::string& file) {
   namespace fs = std::filesystem;
-  const std::string path = ModelsDir() + "/" + file;
+  const std::string dir = ModelsDir();
+  if (dir.empty()) throw InputError(file + ": " + DataNotFound(Data::kModels));
+  const std::string path = dir + "/" + file;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (fs::is_directory(st)) throw InputError(path + ": is a folder, not a model file");

@@ -7,9 +7,9 @@
 
 namespace fb {
 
-// The models folder: $FORCEBENCH_MODELS if set; else <prefix>/share/forcebench/models of the
-// installation the running program belongs to (found from its own path, then from the install
-// prefix it was built for); else the source tree's models/.
+// The models folder (core/data_paths.h): $FORCEBENCH_MODELS if set; else share/forcebench/models
+// of the installation the running code belongs to, or the source tree's models/ in a build-tree
+// run; "" when there is neither.
 std::string ModelsDir();
 // The text of models/<file>; throws InputError naming the path when it is missing, a folder,
 // unreadable, empty or larger than any model (64 MB).

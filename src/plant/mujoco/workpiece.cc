@@ -45,9 +45,10 @@ std::string MergeFragment(std::string host, const MjcfFragment& f) {
 }
 
 std::string ModelWithWorkpiece(const std::string& file, const Workpiece& wp) {
+  const std::string host = ReadModelFile(file);
   const std::string path = ModelsDir() + "/" + file;
   try {
-    return MergeFragment(ReadModelFile(file), wp.Fragment());
+    return MergeFragment(host, wp.Fragment());
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(path, 0) == 0) throw;
     throw InputError(path + ": " + e.what());  // the workpiece does not fit this model
