@@ -4,7 +4,8 @@
 #   bash scripts/make_docs_reference.sh [FORCEBENCH] [--check]
 #
 # Without --check: writes the generated pages from the binary (default build/forcebench):
-#   cli.md       forcebench --help and every command's --help (the commands parsed from --help)
+#   cli.md       forcebench --help and every command's --help, and its subcommands' (the
+#                commands parsed from --help)
 #   scenario.md  forcebench list --markdown
 #   sweep.md     forcebench sweep --markdown
 #   tune.md      forcebench tune --markdown
@@ -77,9 +78,21 @@ lead_in() {
     -e 's/\([^.!?]\)$/\1./' -e 'p' -e '}' | fold -s -w 100 | sed -e 's/[[:space:]]*$//'
 }
 
-# The commands that `forcebench --help` lists under "Subcommands:", in its order.
+# The commands that `forcebench [VERB] --help` lists under "Subcommands:", in its order.
 commands() {
-  help_text | awk '/^Subcommands:/ { on = 1; next } on && /^$/ { on = 0 } on && /^  [a-z]/ { print $1 }'
+  help_text "$@" | awk '/^Subcommands:/ { on = 1; next } on && /^$/ { on = 0 } on && /^  [a-z]/ { print $1 }'
+}
+
+# One command's section: its heading, the first line of its --help as prose, the whole --help.
+cli_section() {
+  echo
+  echo "## forcebench $*"
+  echo
+  help_text "$@" | lead_in
+  echo
+  echo '```text'
+  help_text "$@"
+  echo '```'
 }
 
 write_cli_page() {
@@ -99,14 +112,8 @@ write_cli_page() {
     help_text
     echo '```'
     for verb in $(commands); do
-      echo
-      echo "## forcebench $verb"
-      echo
-      help_text "$verb" | lead_in
-      echo
-      echo '```text'
-      help_text "$verb"
-      echo '```'
+      cli_section "$verb"
+      for sub in $(commands "$verb"); do cli_section "$verb" "$sub"; done
     done
   } >"$out"
 }

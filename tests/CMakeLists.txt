@@ -77,6 +77,12 @@ add_test(NAME plugin_example
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(plugin_example PROPERTIES TIMEOUT 600)
 
+# forcebench new: a generated controller built against the build-tree package passes the
+# contract and settles; generated scenarios and sweeps load; overwriting and bad names refused.
+add_test(NAME new_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaffold/check_new.sh
+                                ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(new_files PROPERTIES TIMEOUT 600)
+
 # The regression gate forcebench runs on itself: the three suites against the committed
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>

@@ -22,6 +22,7 @@ void AddSweepCommand(CLI::App& app, int* exit_code);
 void AddCheckControllerCommand(CLI::App& app, int* exit_code);
 void AddTuneCommand(CLI::App& app, int* exit_code);
 void AddBenchCommand(CLI::App& app, int* exit_code);
+void AddNewCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
 // True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a

@@ -125,6 +125,7 @@ int main(int argc, char** argv) {
     fb::AddCheckControllerCommand(app, &exit_code);
     fb::AddTuneCommand(app, &exit_code);
     fb::AddBenchCommand(app, &exit_code);
+    fb::AddNewCommand(app, &exit_code);
     rc = Run(app, argc, argv, exit_code);
   }
   // Output that did not arrive (a full disk, a closed pipe) is a failure, not a success.
