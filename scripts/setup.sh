@@ -16,8 +16,10 @@ PACKAGES=(
   slurm-wlm munge                  # the Slurm backend's test (scripts/slurm_local.sh)
   mkdocs                           # the documentation site (scripts/check_docs.sh)
 )
-# Checkers from the npm registry, pinned, installed into build-npm/ (scripts/check_docs.sh).
-NPM_TOOLS=(markdownlint-cli2@0.14.0)
+# Checkers from the npm registry, pinned, installed into build-npm/: markdownlint-cli2 for
+# scripts/check_docs.sh; actionlint (a WebAssembly build, run through node) and gitlab-ci-local
+# for scripts/check_ci_files.sh (4.56.0: later releases stop on Node 20 before reading the file).
+NPM_TOOLS=(markdownlint-cli2@0.14.0 actionlint@2.0.6 gitlab-ci-local@4.56.0)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -50,8 +52,9 @@ for t in "${NPM_TOOLS[@]}"; do
 done
 if [ ${#npm_missing[@]} -eq 0 ]; then
   echo "setup: all ${#NPM_TOOLS[@]} npm tools present"
+# All of them at once: npm prunes from build-npm/ what a command does not name.
 elif npm install --prefix build-npm --no-save --no-package-lock --no-audit --no-fund \
-    "${npm_missing[@]}" </dev/null >build-npm.log 2>&1; then
+    "${NPM_TOOLS[@]}" </dev/null >build-npm.log 2>&1; then
   echo "setup: installed ${npm_missing[*]} into build-npm/"
 else
   echo "setup: could not install ${npm_missing[*]} from the npm registry (see build-npm.log);" \

@@ -83,6 +83,10 @@ add_test(NAME new_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaffold/check_
                                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(new_files PROPERTIES TIMEOUT 600)
 
+# The CI files forcebench ships and runs, validated: the GitHub workflows by actionlint, the
+# GitLab file by gitlab-ci-local (pinned npm tools in build-npm/; skipped where missing).
+add_test(NAME ci_files COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_ci_files.sh)
+
 # The regression gate forcebench runs on itself: the three suites against the committed
 # baselines and claims files (scripts/gate.sh; reports in build/gate/report/).
 add_test(NAME gate COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gate.sh $<TARGET_FILE:forcebench>
