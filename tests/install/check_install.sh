@@ -27,7 +27,7 @@ if [ "${1:-}" = --inside ]; then
   step "tests/install/use_forcebench.cc against the moved prefix"
   cmake -S use -B build-use -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build-use >/dev/null
-  build-use/use_forcebench plane.json '*-dahi-exp' >use.txt
+  build-use/use_forcebench - '*-dahi-exp' >use.txt  # the moved prefix's shipped suite
   step "the plugin against the moved prefix, run with --plugin"
   cmake -S plugin -B build-plugin -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
     >/dev/null
@@ -147,7 +147,7 @@ lib=$(cat use.txt)
 want=$("$build/forcebench" run plane.json --only '*-dahi-exp' --out reference/use -q >/dev/null &&
   python3 -c "import json,sys; print('%.17g' % json.load(open(sys.argv[1]))['force_true']['contact']['overshoot_pct'])" \
     reference/use/sim-slider-plane-dahi-exp/metrics.json)
-check "use_forcebench from the moved prefix: $lib" \
+check "use_forcebench from the moved prefix, on its shipped suite: $lib" \
   test "$lib" = "sim-slider-plane-dahi-exp completed overshoot_pct=$want warnings=0"
 check "the sweep's figure, drawn by the installed plot_sweep.py" \
   test -s installed/sweeps/plugin-gamma/figure.png

@@ -1,6 +1,8 @@
 // Runs one scenario through the library and prints its overshoot, as a user's program would.
-//   use_forcebench SCENARIO RUN_PATTERN
+//   use_forcebench SCENARIO RUN_PATTERN     (SCENARIO "-": the package's shipped
+//                                            paper-sim/plane.json, found by fb::DataPath)
 #include <cstdio>
+#include <string>
 
 #include "forcebench.h"
 
@@ -10,7 +12,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const std::vector<fb::Scenario> runs = fb::LoadScenarioFile(argv[1], {}, {argv[2]});
+    const std::string file = std::string(argv[1]) == "-"
+                                 ? fb::DataPath(fb::Data::kSuites) + "/paper-sim/plane.json"
+                                 : argv[1];
+    const std::vector<fb::Scenario> runs = fb::LoadScenarioFile(file, {}, {argv[2]});
     if (runs.size() != 1) {
       std::fprintf(stderr, "expected one run, got %zu\n", runs.size());
       return 2;
