@@ -4,7 +4,8 @@
 #   bash scripts/make_docs_reference.sh [FORCEBENCH] [--check]
 #
 # Without --check: writes the generated pages from the binary (default build/forcebench):
-#   cli.md       forcebench --help and every command's --help (the commands parsed from --help)
+#   cli.md       forcebench --help and every command's --help, and its subcommands' (the
+#                commands parsed from --help)
 #   scenario.md  forcebench list --markdown
 #   sweep.md     forcebench sweep --markdown
 #   tune.md      forcebench tune --markdown
@@ -15,8 +16,8 @@
 #                    is a row of the page with its type, and every row occurs in a run
 #   timeseries.md    the columns of those runs' timeseries.csv are the page's rows, and back
 #   results.md       every file those runs wrote is a row of the page
-#   environment.md   the variables the code reads (getenv in src/) and the scripts' own
-#                    FORCEBENCH_* variables are the page's rows, and back
+#   environment.md   the variables the code reads (getenv or a "FORCEBENCH_*" literal in src/)
+#                    and the scripts' own FORCEBENCH_* variables are the page's rows, and back
 #   exit-codes.md    every kExit* value of src/core/errors.h (and 128 + signal) is a row
 #   preset.md, claims.md, baseline.md
 #                    every key the loader accepts is a row, its fixed values are named, and
@@ -77,9 +78,21 @@ lead_in() {
     -e 's/\([^.!?]\)$/\1./' -e 'p' -e '}' | fold -s -w 100 | sed -e 's/[[:space:]]*$//'
 }
 
-# The commands that `forcebench --help` lists under "Subcommands:", in its order.
+# The commands that `forcebench [VERB] --help` lists under "Subcommands:", in its order.
 commands() {
-  help_text | awk '/^Subcommands:/ { on = 1; next } on && /^$/ { on = 0 } on && /^  [a-z]/ { print $1 }'
+  help_text "$@" | awk '/^Subcommands:/ { on = 1; next } on && /^$/ { on = 0 } on && /^  [a-z]/ { print $1 }'
+}
+
+# One command's section: its heading, the first line of its --help as prose, the whole --help.
+cli_section() {
+  echo
+  echo "## forcebench $*"
+  echo
+  help_text "$@" | lead_in
+  echo
+  echo '```text'
+  help_text "$@"
+  echo '```'
 }
 
 write_cli_page() {
@@ -99,14 +112,8 @@ write_cli_page() {
     help_text
     echo '```'
     for verb in $(commands); do
-      echo
-      echo "## forcebench $verb"
-      echo
-      help_text "$verb" | lead_in
-      echo
-      echo '```text'
-      help_text "$verb"
-      echo '```'
+      cli_section "$verb"
+      for sub in $(commands "$verb"); do cli_section "$verb" "$sub"; done
     done
   } >"$out"
 }
@@ -430,10 +437,13 @@ refcheck metrics "$ref/metrics-json.md" "$render" "$runs"
 refcheck timeseries "$ref/timeseries.md" "$runs"
 refcheck results "$ref/results.md" "$runs"
 
-# Environment: what src/ reads with getenv("NAME"), and the FORCEBENCH_* names of scripts/.
+# Environment: what src/ reads with getenv("NAME") or names as a "FORCEBENCH_*" literal (the
+# data paths' overrides are a table in src/core/data_paths.cc), and the FORCEBENCH_* names of
+# scripts/.
 mapfile -t env_names < <(
   {
     grep -rhoE 'getenv\("[A-Z_]+"' "$root/src" | sed -E 's/getenv\("//; s/"$//'
+    grep -rhoE '"FORCEBENCH_[A-Z_]+"' "$root/src" | tr -d '"'
     grep -rhoE 'FORCEBENCH_[A-Z_]+' "$root/scripts"
   } | sort -u
 )

@@ -19,8 +19,10 @@ PACKAGES=(
 )
 # Checkers from the npm registry, pinned, installed into build-npm/: markdownlint-cli2 for the
 # documentation and check's Markdown report (scripts/check_docs.sh, tests/report/), html-validate
-# (8.x runs on Node 16.14 and later) for check's HTML report.
-NPM_TOOLS=(markdownlint-cli2@0.14.0 html-validate@8.29.0)
+# (8.x runs on Node 16.14 and later) for check's HTML report, actionlint (a WebAssembly build, run
+# through node) and gitlab-ci-local for scripts/check_ci_files.sh (4.56.0: later releases stop on
+# Node 20 before reading the file).
+NPM_TOOLS=(markdownlint-cli2@0.14.0 html-validate@8.29.0 actionlint@2.0.6 gitlab-ci-local@4.56.0)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
