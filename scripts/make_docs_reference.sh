@@ -5,9 +5,9 @@
 #
 # Without --check: writes the generated pages from the binary (default build/forcebench):
 #   cli.md       forcebench --help and every command's --help (the commands parsed from --help)
-#   scenario.md  forcebench list --markdown
-#   sweep.md     forcebench sweep --markdown
-#   tune.md      forcebench tune --markdown
+#   scenario.md  forcebench list --reference
+#   sweep.md     forcebench sweep --reference
+#   tune.md      forcebench tune --reference
 #
 # With --check: writes them to a temporary folder and compares each with the committed page,
 # then holds the hand-written pages to the code, so that neither kind can drift:
@@ -116,9 +116,9 @@ write_generated() {
   local dir=$1
   mkdir -p "$dir"
   write_cli_page "$dir/cli.md"
-  fb list --markdown >"$dir/scenario.md"
-  fb sweep --markdown >"$dir/sweep.md"
-  fb tune --markdown >"$dir/tune.md"
+  fb list --reference >"$dir/scenario.md"
+  fb sweep --reference >"$dir/sweep.md"
+  fb tune --reference >"$dir/tune.md"
 }
 
 generated_pages=(cli.md scenario.md sweep.md tune.md)

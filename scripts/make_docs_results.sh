@@ -42,7 +42,8 @@ step() {  # LABEL COMMAND...: runs it and prints its wall time
   echo "== $label: $((SECONDS - t0)) s" >&2
 }
 
-# A run that diverges, or a sweep with unstable points by design, exits 1: that is data here.
+# A run that diverges exits 1, and so does a claims check with a claim that fails: that is
+# data here.
 allow1() {
   local rc=0
   "$@" || rc=$?
@@ -81,11 +82,16 @@ run_tuned() {  # OUT: the experiment suite's DAHI runs with the tuned presets, b
   "$py" scripts/tape_claims.py "$out/tuned/results" >"$out/tuned/tape_claims.txt"
 }
 
-run_sweep() {  # OUT NAME
-  local out=$1 name=$2
+run_sweep() {  # OUT NAME: exit 0 expected; a sweep whose points diverge by design declares it
+  local out=$1 name=$2 rc=0
   mkdir -p "$out/sweeps"
-  allow1 "$fb" sweep "scenarios/sweeps/$name.json" -j "$jobs" --out "$out/sweeps" \
-    >"$out/sweeps/$name.log" 2>&1
+  "$fb" sweep "scenarios/sweeps/$name.json" -j "$jobs" --out "$out/sweeps" \
+    >"$out/sweeps/$name.log" 2>&1 || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    tail -n 5 "$out/sweeps/$name.log" >&2
+    echo "make_docs_results: sweep $name exited $rc" >&2
+    exit "$rc"
+  fi
 }
 
 preset_mark() {  # OUT RUN MODE: plot_sweep.py's --mark for the preset the suite's run used

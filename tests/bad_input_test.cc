@@ -522,11 +522,14 @@ std::vector<Case> Cases() {
            "unknown command \"frobnicate\"; the commands are: run");
   cli_case("unknown_command_like_a_file", "scenarios/x.json",
            "unknown command \"scenarios/x.json\"");
-  cli_case("unknown_option", "run --bogus {dir}/case.json", "not expected: --bogus");
-  cli_case("run_without_scenario", "run", "scenarios is required");
-  cli_case("validate_without_scenario", "validate --print", "scenarios is required");
+  cli_case("unknown_option", "run --bogus {dir}/case.json",
+           "run: unknown option --bogus; see forcebench help run");
+  cli_case("unknown_option_close_to_one", "run --quite {dir}/case.json",
+           "run: unknown option --quite (did you mean --quiet?); see forcebench help run");
+  cli_case("run_without_scenario", "run", "run: SCENARIO is required; see forcebench help run");
+  cli_case("validate_without_scenario", "validate --print", "validate: SCENARIO is required");
   cli_case("out_empty", "run {dir}/case.json --out ''", "--out: the output folder name is empty");
-  cli_case("out_missing_value", "run {dir}/case.json --out", "--out: 1 required TEXT missing");
+  cli_case("out_missing_value", "run {dir}/case.json --out", "run: --out: 1 required DIR missing");
   cli_case("set_without_pointer", "validate {dir}/case.json --set force_N=3",
            "--set force_N=3: expected /json/pointer=VALUE");
   cli_case("set_bad_pointer", "validate {dir}/case.json --set '/task/~2=3'",
@@ -673,7 +676,8 @@ std::vector<Case> Cases() {
     c.push_back(a);
   };
   preset_case("preset_unknown_key", Replace(kPreset, "\"values\"", "\"valeus\": 1, \"values\""),
-              "/valeus: unknown key; allowed keys here: name, controller, mode, derivation, "
+              "/valeus: unknown key (did you mean values?); allowed keys here: name, controller, "
+              "mode, derivation, "
               "values, scaling");
   preset_case("preset_unknown_parameter", Replace(kPreset, "alpha_per_N", "alpha"),
               "/values/alpha: not a parameter of controller \"dahi\"");
@@ -684,7 +688,8 @@ std::vector<Case> Cases() {
   preset_case("preset_negative", Replace(kPreset, "0.3", "-0.3"),
               "/values/alpha_per_N: -0.3 is out of range; allowed [0, inf)");
   preset_case("preset_unknown_controller", Replace(kPreset, "\"dahi\"", "\"dahj\""),
-              "/controller: unknown controller \"dahj\"; registered: hi, ahi, dahi");
+              "/controller: unknown controller \"dahj\" (did you mean dahi?); registered: hi, ahi, "
+              "dahi, pi (a plugin's controllers are registered with --plugin FILE");
   preset_case("preset_unknown_mode", Replace(kPreset, "\"exp\"", "\"expo\""),
               "/mode: \"expo\" is not allowed; expected one of: recip, exp");
   preset_case("preset_mode_in_values",
@@ -847,7 +852,8 @@ TEST(BadInputSuite, HasSeventyCases) { EXPECT_GE(Cases().size(), 70u); }
 // A failed write to stdout is a failure, for the resolved echo and for the plain list.
 TEST(BadInputOutput, FullStdoutFails) {
   const std::string dir = test::TempDir("full");
-  test::WriteFile(dir + "/v.json", kValid);
+  // Long enough for a stability verdict, so that validate has nothing to warn about.
+  test::WriteFile(dir + "/v.json", Replace(kValid, "\"duration_s\": 0.2", "\"duration_s\": 2.2"));
   for (const std::string flags : {"--print", ""}) {
     const std::string cmd = "'" + test::CliPath() + "' validate '" + dir + "/v.json' " + flags +
                             " >/dev/full 2>'" + dir + "/err'";

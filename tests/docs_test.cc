@@ -11,7 +11,7 @@ namespace fb {
 namespace {
 
 TEST(Docs, ScenarioReferenceMatchesTheCode) {
-  const auto r = test::RunCli("list --markdown");
+  const auto r = test::RunCli("list --reference");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string committed = test::ReadFile(test::SourceDir() + "/docs/reference/scenario.md");
   EXPECT_EQ(r.out, committed) << "docs/reference/scenario.md is stale: regenerate with\n"

@@ -157,13 +157,18 @@ TEST(GateCli, SuiteFoldersKeepTheirClaimsOutOfRunAndList) {
   // validate expands a folder like run: claims.json beside the scenarios is not read as one.
   auto r = RunCli("validate scenarios/paper-sim/ scenarios/baselines/");
   EXPECT_EQ(r.exit_code, 2);  // the baselines folder holds no scenario at all
-  EXPECT_EQ(r.err, "forcebench: error: scenarios/baselines/: the folder holds no .json scenario\n");
+  EXPECT_EQ(r.err,
+            "forcebench: error: scenarios/baselines/: the folder holds no .json scenario; it "
+            "holds 3 files that are not scenarios: 3 baseline files (forcebench check "
+            "--baseline)\n");
   r = RunCli("validate scenarios/paper-sim/ scenarios/arm-sim/ scenarios/paper-exp/");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   r = RunCli("list");
-  EXPECT_EQ(r.out.find("claims.json"), std::string::npos);
-  EXPECT_EQ(r.out.find("baseline.json"), std::string::npos);
-  EXPECT_NE(r.out.find("scenarios/paper-sim/plane.json"), std::string::npos);
+  // list shows them under their own kinds, not among the scenarios.
+  const std::string scenarios = r.out.substr(0, r.out.find("\n\n"));
+  EXPECT_EQ(scenarios.find("claims.json"), std::string::npos) << scenarios;
+  EXPECT_EQ(scenarios.find("baseline.json"), std::string::npos) << scenarios;
+  EXPECT_NE(scenarios.find("scenarios/paper-sim/plane.json"), std::string::npos) << scenarios;
 }
 
 TEST(GateCli, HtmlShowsFiguresAndContactSheetsRelativeToTheReport) {

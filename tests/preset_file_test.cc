@@ -183,7 +183,8 @@ TEST(PresetFiles, CommandLine) {
   const test::CliResult list =
       test::RunCli("list --scenarios " + test::ShellQuote(dir + "/suite") + " " + presets);
   EXPECT_EQ(list.exit_code, 0) << list.err;
-  const std::string scenarios = list.out.substr(0, list.out.find("\ncontrollers"));
+  // The scenarios' group (the presets have their own, below it).
+  const std::string scenarios = list.out.substr(0, list.out.find("\n\n"));
   EXPECT_NE(scenarios.find("s.json"), std::string::npos) << scenarios;
   EXPECT_EQ(scenarios.find("mine.json"), std::string::npos) << scenarios;
   EXPECT_EQ(scenarios.find("other.preset.json"), std::string::npos) << scenarios;

@@ -45,7 +45,7 @@ std::vector<BadCase> Cases() {
       {"unknown_top_key", Replace(v, "\"name\"", "\"colour\": 1, \"name\""), "",
        "/colour: unknown key; allowed keys here: schema_version, name"},
       {"unknown_nested_key", Replace(v, "\"duration_s\"", "\"durration_s\""), "",
-       "/task/durration_s: unknown key; allowed keys here: force_N"},
+       "/task/durration_s: unknown key (did you mean duration_s?); allowed keys here: force_N"},
       {"wrong_type", Replace(v, "\"duration_s\": 0.2", "\"duration_s\": \"0.2\""), "",
        "/task/duration_s: expected a number, got the string \"0.2\""},
       {"out_of_range", Replace(v, "\"duration_s\": 0.2", "\"duration_s\": 0.2, \"force_N\": -3"),
@@ -53,7 +53,9 @@ std::vector<BadCase> Cases() {
       {"not_whole", Replace(v, "\"task\"", "\"sensor\": {\"delay_ticks\": 1.5}, \"task\""), "",
        "/sensor/delay_ticks: expected a whole number, got 1.5"},
       {"unknown_controller", Replace(v, "\"ahi\"", "\"pid\""), "",
-       "/control/controller/type: unknown controller \"pid\"; registered: hi, ahi, dahi"},
+       "/control/controller/type: unknown controller \"pid\" (did you mean pi?); registered: hi, "
+       "ahi, dahi, pi (a plugin's controllers are registered with --plugin FILE or "
+       "FORCEBENCH_PLUGINS)"},
       {"unknown_preset", Replace(v, "paper-sim", "paper-2020"), "",
        "/control/controller/preset: no preset \"paper-2020\" for controller \"ahi\""},
       {"stability_bound", Replace(v, "\"preset\": \"paper-sim\"", "\"sigma\": 0.9"), "",

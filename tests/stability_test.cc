@@ -193,6 +193,62 @@ TEST(Stability, TooShortIsUndetermined) {
   EXPECT_STREQ(VerdictName(st.verdict), "undetermined");
 }
 
+// The shortest run that gives a verdict is the verdict's own boundary: a steady series one
+// tick shorter is undetermined and names that length, one of that length settles. Tracking
+// from 1.5 s (paper-sim), from 0.2 s (before h samples: the start segment loses some), with
+// another averaging window, fraction and period.
+TEST(Stability, ShortestJudgedTicksIsTheVerdictsBoundary) {
+  struct Case {
+    double from_s, period_s;
+    StabilityConfig sc;
+  };
+  StabilityConfig wide;
+  wide.detrend_s = 0.5;
+  wide.segment_fraction = 0.1;
+  const std::vector<Case> cases = {
+      {1.5, kT, {}}, {0.2, kT, {}}, {1.0, 0.002, wide}, {0.0, 0.01, {}}};
+  for (const Case& c : cases) {
+    const Tick n = ShortestJudgedTicks(c.from_s, c.period_s, c.sc);
+    ASSERT_GT(n, 0) << c.from_s;
+    const auto judge = [&](Tick ticks) {
+      Synth s;
+      for (Tick k = 0; k < ticks; ++k) {
+        s.t.push_back(TickTime(k, c.period_s));
+        s.fd.push_back(kFd);
+        s.f.push_back(kFd);
+      }
+      MetricsConfig cfg;
+      cfg.contact = Window{0.0, c.from_s};
+      cfg.tracking = Window{c.from_s, TickTime(ticks, c.period_s)};
+      cfg.period_s = c.period_s;
+      return ComputeStability(s.t, s.f, s.fd, cfg, c.sc);
+    };
+    const Stability at = judge(n), before = judge(n - 1);
+    EXPECT_EQ(at.verdict, Verdict::kSettled) << c.from_s << ": " << at.reason;
+    EXPECT_EQ(before.verdict, Verdict::kUndetermined) << c.from_s << ": " << before.reason;
+    char need[64];
+    std::snprintf(need, sizeof(need), "a verdict needs duration_s >= %g s",
+                  TickTime(n, c.period_s));
+    EXPECT_NE(before.reason.find(need), std::string::npos) << before.reason;
+  }
+  // paper-sim's window by hand: each quarter of L = D - 1.5 s holds L/4/T samples, the last
+  // h = 31 of the end quarter without their whole window, and needs 2h + 1 = 63, so
+  // L/4 >= 94 T: D >= 1.5 + 1.504 = 3.004 s, 751 ticks.
+  EXPECT_EQ(ShortestJudgedTicks(1.5, kT), 751);
+}
+
+// A run that ended early (diverged) is not told to run longer.
+TEST(Stability, AnEarlyEndIsNamedAsSuch) {
+  Synth s = Make([](double) { return 0.0; });
+  s.t.resize(500);
+  s.f.resize(500);
+  s.fd.resize(500);
+  const Stability st = Judge(s);
+  EXPECT_NE(st.reason.find("the run ended at t = 1.996 s, before its tracking window did"),
+            std::string::npos)
+      << st.reason;
+}
+
 // The slider on the plane with AHI (paper-sim's ahi-0.05 variant, σ overridden): the eq. 42
 // bound is 0.444 for m_d = 1, b_d = 200, T = 4 ms.
 class SliderSigma : public ::testing::Test {

@@ -166,6 +166,38 @@ TEST(SweepLocal, ADivergingAndACrashingTaskAreRecordedAndTheRestComplete) {
   EXPECT_EQ(s2["tasks"][2]["outcome"], "completed");
 }
 
+// A sweep whose points may diverge by design declares it: it exits 0 when every task completed
+// or diverged, the summary still counts the diverged task, and an outcome it does not declare
+// (a crash) still fails it.
+TEST(SweepLocal, DeclaredOutcomesAreResults) {
+  const std::string dir = test::TempDir("sweep-expected");
+  const json axes = json::array(
+      {{{"pointer", "/control/controller/sigma"}, {"values", {0.05, 1.0}}},
+       {{"name", "b_d"}, {"pointer", "/control/controller/b_d_N_s_per_m"}, {"values", {200, 25}}},
+       {{"name", "T"}, {"pointer", "/control/period_s"}, {"values", {0.004, 0.008}}}});
+  const std::string f = WriteSweep(dir, "map", axes, "zip");
+  const auto plain = test::RunCli("sweep '" + f + "' -j 2 --out '" + dir + "/plain'");
+  EXPECT_EQ(plain.exit_code, 1) << plain.err;
+  json j = json::parse(test::ReadFile(f));
+  j["expected_outcomes"] = {"diverged"};
+  test::WriteFile(f, j.dump(2));
+  const auto r = test::RunCli("sweep '" + f + "' -j 2 --out '" + dir + "/out'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 tasks: 1 completed 1 diverged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 2 tasks ended in an outcome the sweep declares a result "
+                       "(expected_outcomes: diverged)"),
+            std::string::npos)
+      << r.out;
+  const json s = json::parse(test::ReadFile(dir + "/out/map/summary.json"));
+  EXPECT_EQ(s["tasks"][1]["outcome"], "diverged");
+  EXPECT_EQ(test::RunCli("sweep '" + dir + "/out/map' --collect -q").exit_code, 0);
+  // A crash is no result, declared outcomes or not.
+  setenv("FORCEBENCH_SWEEP_FAULT", "abort:*_b_d200_*", 1);
+  const auto crash = test::RunCli("sweep '" + f + "' -j 2 --out '" + dir + "/crash'");
+  unsetenv("FORCEBENCH_SWEEP_FAULT");
+  EXPECT_EQ(crash.exit_code, 1) << crash.err;
+}
+
 TEST(SweepLocal, CollectAndTheTaskListForXargs) {
   const std::string dir = test::TempDir("sweep-xargs");
   const std::string f = WriteSweep(dir, "grid", kGrid);

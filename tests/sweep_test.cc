@@ -286,7 +286,7 @@ TEST(SweepSlurmScripts, NoSubmitWritesTheArrayAndCollectScripts) {
 }
 
 TEST(SweepDocs, ReferenceMatchesTheCode) {
-  const auto r = test::RunCli("sweep --markdown");
+  const auto r = test::RunCli("sweep --reference");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/reference/sweep.md"))
       << "docs/reference/sweep.md is stale: regenerate with\n"

@@ -34,7 +34,7 @@ std::string Write(const std::string& dir, const std::string& name, const json& j
 }
 
 TEST(Tune, ReferenceMatchesTheCode) {
-  const auto r = test::RunCli("tune --markdown");
+  const auto r = test::RunCli("tune --reference");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, test::ReadFile(test::SourceDir() + "/docs/reference/tune.md"))
       << "docs/reference/tune.md is stale: regenerate with\n"

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "core/errors.h"
 #include "core/patterns.h"
+#include "core/text.h"
 #include "gate/baseline.h"
 #include "scenario/json_strict.h"
 
@@ -25,9 +26,14 @@ int DoBaseline(const BaselineArgs& a) {
   if (exists && !a.update)
     throw InputError(a.out + ": exists; pass --update to refresh the baseline on purpose");
   gate::RunSet runs;
-  for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile))
+  std::vector<std::string> names;
+  for (auto& [name, doc] : gate::LoadResults(a.results, LoadStrictJsonFile)) {
+    names.push_back(name);
     if (MatchesAny(name, a.only)) runs[name] = doc;
-  if (runs.empty()) throw InputError("baseline: no run matches the given patterns");
+  }
+  if (runs.empty())
+    throw InputError("baseline: --only: no run matches the given patterns; the runs are: " +
+                     NameList(names, 12));
   for (const std::string& m : a.metrics) gate::CheckGatedPointer(m, "--metric", m);
 
   nlohmann::json tolerances = gate::DefaultTolerancesJson();
@@ -75,15 +81,19 @@ void AddBaselineCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<BaselineArgs>();
   CLI::App* cmd = app.add_subcommand(
       "baseline", "Record runs' outcomes and metrics, with tolerances, as a baseline file");
-  cmd->add_option("results", args->results, "run folders, or folders of them (results/)")
+  cmd->add_option("RESULTS", args->results, "run folders, or folders of them (results/)")
+      ->type_name("")
       ->required();
-  cmd->add_option("-o,--out", args->out, "the baseline file")->required();
+  cmd->add_option("-o,--out", args->out, "the baseline file")->type_name("FILE")->required();
   cmd->add_option("--metric", args->metrics,
                   "JSON pointer to record (repeatable; default: overshoot, peak force, RMSE, max "
                   "error of both forces, mean sigma per window, stability verdict, MuJoCo "
-                  "warning count)");
-  cmd->add_option("--only", args->only, "record only runs matching this shell pattern; repeatable");
-  cmd->add_option("--description", args->description, "the baseline's description");
+                  "warning count)")
+      ->type_name("POINTER");
+  cmd->add_option("--only", args->only, "record only runs matching this shell pattern; repeatable")
+      ->type_name("PATTERN");
+  cmd->add_option("--description", args->description, "the baseline's description")
+      ->type_name("TEXT");
   cmd->add_flag("--update", args->update,
                 "refresh an existing baseline, keeping its tolerances and metric list; prints "
                 "what changed");

@@ -95,23 +95,30 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
       "bench",
       "Time the harness against a raw mj_step loop on the same model and commands; print the "
       "ratio, steps per second, real-time factor and peak RSS");
-  cmd->add_option("scenarios", args->scenarios,
+  cmd->add_option("SCENARIO", args->scenarios,
                   "scenario files or folders (default: one run of each plant from the shipped "
                   "suites: sim-slider-plane-dahi-exp, sim-arm-sine-dahi-exp, and "
-                  "exp-clamped-dahi-exp shortened to 22 s)");
+                  "exp-clamped-dahi-exp shortened to 22 s)")
+      ->type_name("");
   AddPresetsOption(cmd);
-  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable");
+  AddPluginOption(cmd);
+  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable")
+      ->type_name("POINTER=VALUE");
   cmd->add_option("--only", args->only,
                   "bench only the runs matching this shell pattern (without scenarios: among the "
-                  "default runs)");
+                  "default runs)")
+      ->type_name("PATTERN");
   cmd->add_option("--rounds", args->rounds, "timed rounds, each a harness and a raw loop")
+      ->type_name("N")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--duration", args->duration_s,
                   "simulate this long instead of each scenario's /task/duration_s [s]")
+      ->type_name("SECONDS")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--json", args->json,
-                  "also write the results as JSON in Google Benchmark's layout ('-': stdout)");
+                  "also write the results as JSON in Google Benchmark's layout ('-': stdout)")
+      ->type_name("FILE");
   cmd->add_flag("--no-rss", args->no_rss, "do not measure peak RSS (one more run per scenario)");
   cmd->callback([args, exit_code] {
     std::vector<Job> jobs;
@@ -141,7 +148,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
     } else {
       std::vector<std::string> sets = args->sets;
       if (args->duration_s > 0) sets.push_back(DurationSet(args->duration_s));
-      add(ExpandScenarioPaths(args->scenarios), sets, args->only);
+      add(args->scenarios, sets, args->only);
     }
     if (!args->json.empty() && args->json != "-") CheckJsonPath(args->json);
     BenchOptions o;

@@ -96,18 +96,21 @@ void AddCheckCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand(
       "check", "Check results against baselines and claims; exit 1 on any regression");
-  cmd->add_option("results", args->results, "run folders, or folders of them (results/)")
+  cmd->add_option("RESULTS", args->results, "run folders, or folders of them (results/)")
+      ->type_name("")
       ->required();
-  cmd->add_option("--baseline", args->baselines, "baseline file (repeatable)");
-  cmd->add_option("--claims", args->claims, "claims file (repeatable)");
+  cmd->add_option("--baseline", args->baselines, "baseline file (repeatable)")->type_name("FILE");
+  cmd->add_option("--claims", args->claims, "claims file (repeatable)")->type_name("FILE");
   cmd->add_option("--only", args->only,
-                  "check only the runs whose names match this shell pattern; repeatable");
+                  "check only the runs whose names match this shell pattern; repeatable")
+      ->type_name("PATTERN");
   cmd->add_flag("--strict", args->strict, "a run not in any baseline fails the check");
   cmd->add_flag("--brief", args->brief, "print only the rows that are not a plain pass");
-  cmd->add_option("--junit", args->junit, "write JUnit XML here");
-  cmd->add_option("--markdown", args->markdown, "write a Markdown summary here");
-  cmd->add_option("--html", args->html, "write an HTML report here");
-  cmd->add_option("--figure", args->figures, "a PNG to show in the HTML report (repeatable)");
+  cmd->add_option("--junit", args->junit, "write JUnit XML here")->type_name("FILE");
+  cmd->add_option("--markdown", args->markdown, "write a Markdown summary here")->type_name("FILE");
+  cmd->add_option("--html", args->html, "write an HTML report here")->type_name("FILE");
+  cmd->add_option("--figure", args->figures, "a PNG to show in the HTML report (repeatable)")
+      ->type_name("FILE");
   cmd->callback([args, exit_code] { *exit_code = DoCheck(*args); });
 }
 

@@ -109,10 +109,13 @@ void AddCheckControllerCommand(CLI::App& app, int* exit_code) {
       "outputs, non-finite input held and flagged, the sign convention, no allocation in "
       "Update) on a plugin's controllers, on named controllers, or on every one. Exit 1 when a "
       "check fails");
-  cmd->add_option("targets", a->targets,
+  cmd->add_option("TARGET", a->targets,
                   "plugin files (.so) or folders of them, or controller names; none: every "
-                  "registered controller");
+                  "registered controller")
+      ->type_name("");
+  AddPluginOption(cmd);
   cmd->add_option("--period", a->period_s, "control period T the controllers are built for [s]")
+      ->type_name("SECONDS")
       ->capture_default_str();
   cmd->callback([a, exit_code] {
     if (!(a->period_s > 0.0 && a->period_s <= 1.0))
@@ -131,10 +134,13 @@ void AddCheckControllerCommand(CLI::App& app, int* exit_code) {
         continue;
       }
       const ControllerEntry* e = FindController(t);
-      if (e == nullptr)
-        throw InputError(Quoted(t) +
-                         ": neither a plugin file nor a registered controller "
-                         "(forcebench list shows the controllers)");
+      if (e == nullptr) {
+        std::vector<std::string> names;
+        for (const ControllerEntry& c : ControllerRegistry()) names.push_back(c.name());
+        throw InputError(Quoted(t) + ": neither a plugin file nor a registered controller" +
+                         DidYouMean(t, names) + "; registered: " + NameList(names) +
+                         " (forcebench list shows the controllers)");
+      }
       todo.push_back(e);
     }
     if (a->targets.empty())

@@ -44,14 +44,16 @@ void AddCompareCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Two sets of runs side by side per run and metric, with delta and delta %");
-  cmd->add_option("a", args->a, "run folder or folder of run folders")->required();
-  cmd->add_option("b", args->b, "run folder or folder of run folders")->required();
+  cmd->add_option("A", args->a, "run folder or folder of run folders")->type_name("")->required();
+  cmd->add_option("B", args->b, "run folder or folder of run folders")->type_name("")->required();
   cmd->add_option("--prefix", args->prefixes,
                   "PREFIX_A PREFIX_B: pair A's PREFIX_A<rest> with B's PREFIX_B<rest>")
+      ->type_name("PREFIX")
       ->expected(2);
   cmd->add_option("--metric", args->metrics,
                   "JSON pointer into metrics.json (repeatable; default: overshoot, RMSE, max "
-                  "error of the true force)");
+                  "error of the true force)")
+      ->type_name("POINTER");
   cmd->callback([args, exit_code] { *exit_code = DoCompare(*args); });
 }
 

@@ -1,12 +1,16 @@
-// forcebench list : scenarios, controllers with their parameters, presets, models.
+// forcebench list : the files of a folder by kind, controllers with their parameters, presets,
+// models.
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/file_kind.h"
 #include "cli/reference.h"
 #include "control/registry.h"
 #include "core/errors.h"
+#include "core/text.h"
 #include "plant/mujoco/model_files.h"
 #include "scenario/json_strict.h"
 #include "scenario/preset_file.h"
@@ -22,27 +26,46 @@ void PrintTable(const ParamTable& t) {
   }
 }
 
-void ListScenarios(const std::string& root) {
+// At most max bytes of one-line text, cut at the end (on a UTF-8 boundary) with "...": a
+// listing shows where a description starts; the file holds it whole.
+std::string Shortened(const std::string& text, std::size_t max) {
+  if (text.size() <= max) return text;
+  std::size_t cut = max - 3;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + "...";
+}
+
+// The .json files below root, grouped by kind (cli/file_kind.h), each with its description.
+void ListFiles(const std::string& root) {
   namespace fs = std::filesystem;
-  std::printf("scenarios (in %s):\n", root.c_str());
   std::error_code ec;
-  if (!fs::is_directory(root, ec)) return;
-  std::vector<std::string> files;
-  fs::recursive_directory_iterator it(root, ec), end;
-  for (; !ec && it != end; it.increment(ec))
-    if (IsScenarioFileName(it->path().string())) files.push_back(it->path().string());
-  if (ec) throw InputError(root + ": cannot read the folder (" + ec.message() + ")");
-  std::sort(files.begin(), files.end());
-  for (const std::string& f : files) {
-    std::string desc;
-    try {
-      const auto j = LoadStrictJsonFile(f);
-      if (j.contains("description") && j["description"].is_string())
-        desc = j["description"].get<std::string>();
-    } catch (const std::exception&) {
-      desc = "(unreadable)";
+  if (!fs::is_directory(root, ec)) {
+    std::printf("scenarios (in %s):\n", root.c_str());
+    return;
+  }
+  const FolderFiles files = FilesIn(root);
+  std::map<FileKind, std::vector<std::string>> by_kind;
+  by_kind[FileKind::kScenario] = files.scenarios;
+  for (const auto& [f, kind] : files.others) by_kind[kind].push_back(f);
+  bool first = true;
+  for (const FileKindInfo& k : FileKinds()) {
+    const std::vector<std::string>& list = by_kind[k.kind];
+    // Scenarios always have their heading (it names the folder); other kinds when there are any.
+    if (list.empty() && k.kind != FileKind::kScenario) continue;
+    std::printf("%s%s (in %s; %s):\n", first ? "" : "\n", k.plural, root.c_str(), k.verb);
+    first = false;
+    for (const std::string& f : list) {
+      std::string desc;
+      try {
+        const auto j = LoadStrictJsonFile(f);
+        for (const char* key : {"description", "derivation"})
+          if (desc.empty() && j.contains(key) && j[key].is_string())
+            desc = j[key].get<std::string>();
+      } catch (const std::exception&) {
+        desc = "(unreadable)";
+      }
+      std::printf("  %-44s %s\n", f.c_str(), Shortened(OneLine(desc), 120).c_str());
     }
-    std::printf("  %-44s %s\n", f.c_str(), desc.c_str());
   }
 }
 
@@ -50,21 +73,25 @@ void ListScenarios(const std::string& root) {
 
 void AddListCommand(CLI::App& app, int* exit_code) {
   auto dir = std::make_shared<std::string>("scenarios");
-  auto markdown = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("list",
-                                     "List scenarios, controllers and their parameters, presets, "
-                                     "models");
+  auto reference = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "list",
+      "List the files of a folder by kind (scenarios, sweeps, tune files, presets, claims, "
+      "baselines), the controllers and their parameters, the presets and the models");
   AddPresetsOption(cmd);
-  cmd->add_option("--scenarios", *dir, "folder searched for scenario files")->capture_default_str();
-  cmd->add_flag("--markdown", *markdown,
+  AddPluginOption(cmd);
+  cmd->add_option("--scenarios", *dir, "folder whose files are listed")
+      ->type_name("DIR")
+      ->capture_default_str();
+  cmd->add_flag("--reference", *reference,
                 "print the scenario reference (every section, key, default, range) as Markdown");
-  cmd->callback([dir, markdown, exit_code] {
-    if (*markdown) {
+  cmd->callback([dir, reference, exit_code] {
+    if (*reference) {
       PrintScenarioReference(stdout);
       *exit_code = kExitOk;
       return;
     }
-    ListScenarios(*dir);
+    ListFiles(*dir);
     std::printf("\ncontrollers (/control/controller/type):\n");
     const ScenarioSchema& schema = DefaultSchema();
     for (const SectionType& t : schema.controllers) {

@@ -1,7 +1,9 @@
-// forcebench run SCENARIO... : simulate, write results/<run>/, print a summary table.
+// forcebench run SCENARIO... : simulate, write results/<run>/ and results/summary.csv, print a
+// summary table.
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -10,13 +12,18 @@
 #include "cli/summary.h"
 #include "core/errors.h"
 #include "core/stop_signal.h"
+#include "core/throttle.h"
 #include "record/output_check.h"
 #include "record/outputs.h"
 #include "record/renderer.h"
+#include "record/result_folder.h"
 #include "runner/run.h"
 
 namespace fb {
 namespace {
+
+// The summary of the invocation's runs, beside their folders.
+constexpr const char* kSummaryFile = "summary.csv";
 
 struct RunArgs {
   std::vector<std::string> scenarios;
@@ -35,6 +42,10 @@ void CheckOutputs(const RunArgs& a, const std::vector<PreparedRun>& prepared) {
   std::vector<PlannedOutput> outs;
   for (const PreparedRun& p : prepared) {
     const Scenario& s = p.scenario();
+    if (s.name == kSummaryFile)
+      throw InputError(s.source + ": /name: a run named " + kSummaryFile +
+                       " would take the place of the summary file in " + a.out +
+                       "; give it another name");
     const bool frames = a.frames || a.video || p.estimate().scenario_frames;
     outs.push_back({a.out + "/" + s.name, "run " + s.name, p.estimate().DiskBytes(frames),
                     p.estimate().DiskDetail(frames)});
@@ -51,7 +62,7 @@ int DoRun(const RunArgs& a) {
   // second ends the process at once.
   InstallStopHandlers();
   // Everything is loaded and validated before the first run: bad input writes nothing.
-  const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only);
+  const std::vector<Scenario> all = LoadAll(a.scenarios, a.sets, a.only, a.quiet);
   std::vector<PreparedRun> prepared = PrepareAll(all);
   CheckOutputs(a, prepared);
   // A build without rendering (or without its module) says so once, not once a run. Only a
@@ -73,8 +84,17 @@ int DoRun(const RunArgs& a) {
     opt.video = a.video;
     opt.key_frames = !a.no_key_frames;
     opt.stop = &StopRequested();
+    // After the first run's set-up (which may still refuse it, in one line), before its first
+    // tick: the runs too short for a stability verdict.
+    if (i == 0) opt.before_first_tick = [&all] { WarnShortTracking(all); };
+    // The progress line redraws at most ten times a second, however fast the run goes.
+    Throttle redraw(0.1);
+    const auto t0 = std::chrono::steady_clock::now();
     if (tty && !a.quiet) {
       opt.progress = [&](Tick k, Tick n) {
+        const double now =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!redraw.Due(now)) return;
         std::fprintf(stderr, "\r[%zu/%zu] %-40s %3d%%", i + 1, all.size(), s.name.c_str(),
                      static_cast<int>(100 * k / std::max<Tick>(n, 1)));
         std::fflush(stderr);
@@ -109,6 +129,7 @@ int DoRun(const RunArgs& a) {
                    VerdictName(r.stability.verdict), r.stability.reason.c_str());
     rows.push_back(SummaryRowFrom(s, r.metrics));
   }
+  WriteFileAtomic(a.out + "/" + kSummaryFile, SummaryCsv(rows));
   PrintSummary(rows, stdout);
   return rc;
 }
@@ -117,22 +138,30 @@ int DoRun(const RunArgs& a) {
 
 void AddRunCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("run", "Run scenarios; write results/<run>/ and print a summary table");
-  cmd->add_option("scenarios", args->scenarios, "scenario files or folders of them")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run scenarios; write OUT/<run>/ for each and OUT/summary.csv, print a summary table");
+  cmd->add_option("SCENARIO", args->scenarios,
+                  "scenario files or folders of them (a folder's other files are skipped)")
+      ->type_name("")
+      ->required();
   AddPresetsOption(cmd);
+  AddPluginOption(cmd);
   cmd->add_option("--set", args->sets,
-                  "override a value: /json/pointer=VALUE (JSON, or a bare string); repeatable");
+                  "override a value: /json/pointer=VALUE (JSON, or a bare string); repeatable")
+      ->type_name("POINTER=VALUE");
   cmd->add_option("--only", args->only,
-                  "run only the runs whose names match this shell pattern; repeatable");
-  cmd->add_option("--out", args->out, "folder that receives one sub-folder per run")
+                  "run only the runs whose names match this shell pattern; repeatable")
+      ->type_name("PATTERN");
+  cmd->add_option("-o,--out", args->out,
+                  "folder that receives one sub-folder per run and summary.csv")
+      ->type_name("DIR")
       ->capture_default_str();
   cmd->add_flag("--frames", args->frames, "write rendered PNG frames into <run>/frames/");
   cmd->add_flag("--video", args->video,
                 "also assemble the frames into <run>/video.mp4 (needs ffmpeg on PATH)");
   cmd->add_flag("--no-key-frames", args->no_key_frames,
                 "do not render the key frames (key_frames/, contact_sheet.png) of each run");
-  cmd->add_flag("-q,--quiet", args->quiet, "print only the summary table");
+  cmd->add_flag("-q,--quiet", args->quiet, "print only the summary table (and warnings)");
   cmd->callback([args, exit_code] { *exit_code = DoRun(*args); });
 }
 

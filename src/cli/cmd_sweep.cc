@@ -10,9 +10,11 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/file_kind.h"
 #include "core/errors.h"
 #include "core/stop_signal.h"
 #include "record/output_check.h"
+#include "scenario/json_strict.h"
 #include "sweep/expand.h"
 #include "sweep/pool.h"
 #include "sweep/slurm.h"
@@ -33,7 +35,7 @@ struct SweepArgs {
   bool force = false;
   bool no_submit = false;
   bool collect = false;
-  bool markdown = false;
+  bool reference = false;
   bool quiet = false;
   bool plot = false;
   int run_task = -1;
@@ -65,6 +67,8 @@ void Plot(const SweepFolder& f, bool quiet) {
     std::fprintf(stderr, "forcebench: the figure could not be drawn (%s)\n", cmd.c_str());
 }
 
+// Exit 1 when a task ended in an outcome the sweep file does not declare a result
+// (/expected_outcomes); the summary counts every outcome either way.
 int Summarise(const SweepFolder& f, const SweepSpec& spec, const std::vector<SweepTask>& tasks,
               bool quiet) {
   const std::vector<SummaryRowData> rows = CollectRows(f, spec, tasks);
@@ -73,9 +77,20 @@ int Summarise(const SweepFolder& f, const SweepSpec& spec, const std::vector<Swe
     PrintBestAndFront(spec, rows, stdout);
     std::printf("\nsummary: %s\n", f.Path("summary.csv").c_str());
   }
-  for (const SummaryRowData& r : rows)
-    if (r.outcome != "completed") return kExitRunFailed;
-  return kExitOk;
+  int expected = 0, failed = 0;
+  for (const SummaryRowData& r : rows) {
+    if (r.outcome == "completed") continue;
+    (IsExpectedOutcome(spec, r.outcome) ? expected : failed) += 1;
+  }
+  if (expected > 0 && failed == 0 && !quiet) {
+    std::string names;
+    for (const std::string& o : spec.expected_outcomes) names += (names.empty() ? "" : ", ") + o;
+    std::printf(
+        "%d of %zu tasks ended in an outcome the sweep declares a result "
+        "(expected_outcomes: %s)\n",
+        expected, rows.size(), names.c_str());
+  }
+  return failed == 0 ? kExitOk : kExitRunFailed;
 }
 
 // A sweep folder: one task (a worker), a crash record, or the summary.
@@ -132,7 +147,7 @@ void CheckSweepOutputs(const SweepSpec& spec, const SweepFolder& f,
 }
 
 int DoSweep(const SweepArgs& a) {
-  if (a.markdown) {
+  if (a.reference) {
     PrintSweepReference(stdout);
     return kExitOk;
   }
@@ -144,7 +159,9 @@ int DoSweep(const SweepArgs& a) {
   if (a.backend != "local" && a.backend != "slurm")
     throw InputError("--backend: \"" + a.backend + "\" is not one of: local, slurm");
 
-  const SweepSpec spec = LoadSweepFile(a.target);
+  const nlohmann::json doc = LoadStrictJsonFile(a.target);
+  ExpectKind(a.target, doc, FileKind::kSweep);
+  const SweepSpec spec = LoadSweepJson(doc, a.target);
   const std::vector<SweepTask> tasks = ExpandSweep(spec, a.max_tasks);
   const std::vector<RunEstimate> needs = PrepareEveryTask(spec, tasks);
   if (a.dry_run) {
@@ -211,14 +228,22 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       "sweep",
       "Run a batch sweep: expand SWEEP into tasks, run them (-j N local workers or a Slurm "
       "array) into OUT/<sweep>/, write summary.csv, summary.json and pareto.csv. Exit 1 when "
-      "a task did not complete");
-  cmd->add_option("sweep", a->target, "a sweep file, or a sweep folder (with --collect)");
+      "a task did not complete (or ended in an outcome its expected_outcomes do not name)");
+  cmd->add_option("SWEEP", a->target, "a sweep file, or a sweep folder (with --collect)")
+      ->type_name("");
   AddPresetsOption(cmd);
+  AddPluginOption(cmd);
   cmd->add_option("-j,--jobs", a->jobs, "worker processes of the local backend")
+      ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--out", a->out, "folder that receives <sweep>/")->capture_default_str();
-  cmd->add_option("--backend", a->backend, "local or slurm")->capture_default_str();
+  cmd->add_option("-o,--out", a->out, "folder that receives <sweep>/")
+      ->type_name("DIR")
+      ->capture_default_str();
+  cmd->add_option("--backend", a->backend, "local or slurm")
+      ->type_name("NAME")
+      ->capture_default_str();
   cmd->add_option("--max-tasks", a->max_tasks, "refuse sweeps of more tasks than this")
+      ->type_name("N")
       ->capture_default_str();
   cmd->add_flag("--dry-run", a->dry_run, "expand and validate, print the task list, run nothing");
   cmd->add_flag("--no-run", a->no_run,
@@ -229,17 +254,22 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-submit", a->no_submit, "slurm: write the scripts, do not submit them");
   cmd->add_option("--slurm-limit", a->slurm.limit,
                   "slurm: array elements running at once (0 = no limit)")
+      ->type_name("N")
       ->capture_default_str();
   cmd->add_option("--slurm-time", a->slurm.time, "slurm: time limit per task")
+      ->type_name("TIME")
       ->capture_default_str();
-  cmd->add_option("--slurm-mem", a->slurm.mem, "slurm: memory per task")->capture_default_str();
-  cmd->add_option("--slurm-partition", a->slurm.partition, "slurm: partition");
-  cmd->add_flag("--markdown", a->markdown, "print the sweep-file reference (Markdown)");
+  cmd->add_option("--slurm-mem", a->slurm.mem, "slurm: memory per task")
+      ->type_name("SIZE")
+      ->capture_default_str();
+  cmd->add_option("--slurm-partition", a->slurm.partition, "slurm: partition")->type_name("NAME");
+  cmd->add_flag("--reference", a->reference, "print the sweep-file reference (Markdown)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
   cmd->add_flag("--plot", a->plot,
                 "also draw <sweep>/figure.png with scripts/plot_sweep.py (heat map, curves or "
                 "box plots)");
-  cmd->add_option("--run-task", a->run_task, "with a sweep folder: run task I here (a worker)");
+  cmd->add_option("--run-task", a->run_task, "with a sweep folder: run task I here (a worker)")
+      ->type_name("I");
   cmd->add_option("--record-crash", a->record_crash, "")->group("");
   cmd->add_option("--exit-status", a->exit_status, "")->group("");
   cmd->callback([a, exit_code] { *exit_code = DoSweep(*a); });

@@ -10,9 +10,11 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/file_kind.h"
 #include "core/errors.h"
 #include "core/stop_signal.h"
 #include "record/result_folder.h"
+#include "scenario/json_strict.h"
 #include "sweep/pool.h"
 #include "tune/tune.h"
 
@@ -25,7 +27,7 @@ struct TuneArgs {
   std::string preset;
   int jobs = 1;
   bool quiet = false;
-  bool markdown = false;
+  bool reference = false;
   bool dry_run = false;
 };
 
@@ -41,7 +43,7 @@ std::string Values(const TuneSpec& s, const std::vector<double>& x) {
 }
 
 int DoTune(const TuneArgs& a) {
-  if (a.markdown) {
+  if (a.reference) {
     PrintTuneReference(stdout);
     return kExitOk;
   }
@@ -51,7 +53,9 @@ int DoTune(const TuneArgs& a) {
   // command again reuses every finished run. Installed before loading, so that a signal during
   // the set-up still gives the one line.
   InstallStopHandlers(&KillPoolWorkers);
-  const TuneSpec spec = LoadTuneFile(a.file);
+  const nlohmann::json doc = LoadStrictJsonFile(a.file);
+  ExpectKind(a.file, doc, FileKind::kTune);
+  const TuneSpec spec = LoadTuneJson(doc, a.file);
   if (!a.preset.empty() && std::filesystem::is_directory(a.preset))
     throw InputError("--write-preset: " + a.preset + " is a folder; give the preset file's path");
   TuneOptions opt;
@@ -110,14 +114,19 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
       "(NLopt) over the training runs of TUNE, evaluating each batch of candidates on -j "
       "worker processes; report start and result on the validation runs; write OUT/<name>/ "
       "(evaluations.csv, tune.json, preset.json)");
-  cmd->add_option("tune", a->file, "a tune file (forcebench tune --markdown lists its keys)");
+  cmd->add_option("TUNE", a->file, "a tune file (forcebench tune --reference lists its keys)")
+      ->type_name("");
   AddPresetsOption(cmd);
-  cmd->add_option("-j,--jobs", a->jobs, "worker processes")->capture_default_str();
-  cmd->add_option("--out", a->out, "folder that receives <name>/")->capture_default_str();
-  cmd->add_option("--write-preset", a->preset, "also write the resulting preset file to this path");
+  AddPluginOption(cmd);
+  cmd->add_option("-j,--jobs", a->jobs, "worker processes")->type_name("N")->capture_default_str();
+  cmd->add_option("-o,--out", a->out, "folder that receives <name>/")
+      ->type_name("DIR")
+      ->capture_default_str();
+  cmd->add_option("--write-preset", a->preset, "also write the resulting preset file to this path")
+      ->type_name("FILE");
   cmd->add_flag("--dry-run", a->dry_run,
                 "check the tune file, its runs and its bounds; run nothing");
-  cmd->add_flag("--markdown", a->markdown, "print the tune-file reference (Markdown)");
+  cmd->add_flag("--reference", a->reference, "print the tune-file reference (Markdown)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress lines and no table");
   cmd->callback([a, exit_code] { *exit_code = DoTune(*a); });
 }

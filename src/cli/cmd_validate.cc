@@ -30,11 +30,20 @@ void AddValidateCommand(CLI::App& app, int* exit_code) {
     bool print = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("validate", "Load and check scenarios without simulating");
-  cmd->add_option("scenarios", args->scenarios, "scenario files or folders of them")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "Load and check scenarios without simulating; warn when a run is too short for a "
+      "stability verdict");
+  cmd->add_option("SCENARIO", args->scenarios,
+                  "scenario files or folders of them (a folder's other files are skipped)")
+      ->type_name("")
+      ->required();
   AddPresetsOption(cmd);
-  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable");
-  cmd->add_option("--only", args->only, "check only the runs matching this shell pattern");
+  AddPluginOption(cmd);
+  cmd->add_option("--set", args->sets, "override a value: /json/pointer=VALUE; repeatable")
+      ->type_name("POINTER=VALUE");
+  cmd->add_option("--only", args->only, "check only the runs matching this shell pattern")
+      ->type_name("PATTERN");
   cmd->add_flag("--print", args->print, "print each resolved scenario (every default filled)");
   cmd->callback([args, exit_code] {
     const std::vector<Scenario> all = LoadAll(args->scenarios, args->sets, args->only);
@@ -45,6 +54,7 @@ void AddValidateCommand(CLI::App& app, int* exit_code) {
       else
         std::printf("ok %s (%s)%s\n", s.name.c_str(), s.source.c_str(), PresetText(s).c_str());
     }
+    WarnShortTracking(all);
     *exit_code = kExitOk;
   });
 }

@@ -24,23 +24,35 @@ void AddTuneCommand(CLI::App& app, int* exit_code);
 void AddBenchCommand(CLI::App& app, int* exit_code);
 
 // Shared helpers.
-// True for a *.json file that is a scenario: not a suite's claims file (claims.json) nor a
-// baseline (*.baseline.json), which live beside the scenarios they check, nor a preset file
-// (*.preset.json, or any file in a folder named presets).
-bool IsScenarioFileName(const std::string& path);
 // Adds --presets DIR (repeatable) to a verb: folders searched for presets before the shipped
 // ones, for this process and the workers it starts (scenario/preset_file.h).
 void AddPresetsOption(CLI::App* cmd);
-// Expands folders into the scenario files below them (sorted, see IsScenarioFileName); keeps
-// files as given.
-std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& args);
-// Loads every scenario of every file with the overrides; throws InputError on the first error.
-// only: run-name patterns (see LoadScenarioFile); a pattern matching no run is an error, and so
-// is a run name that two files (or one file given twice) define.
+// Adds --plugin PATH (repeatable) to a verb that loads controllers: the plugins are loaded,
+// with FORCEBENCH_PLUGINS, before the verb runs (main.cc).
+void AddPluginOption(CLI::App* cmd);
+// The plugin paths every --plugin gave, before or after the command.
+std::vector<std::string>& PluginArguments();
+
+// The scenario files of the arguments: a file as given, a folder as the scenarios below it
+// (sorted; cli/file_kind.h tells them from the other files, which are counted in notes, one
+// line per folder).
+struct ScenarioPaths {
+  std::vector<std::string> files;
+  std::vector<std::string> notes;
+};
+ScenarioPaths ExpandScenarioPaths(const std::vector<std::string>& args);
+// Loads every scenario of every file with the overrides; throws InputError on the first error,
+// and for a file that is not a scenario (naming what it is and the verb that takes it). only:
+// run-name patterns (see LoadScenarioFile); a pattern matching no run is an error naming the
+// runs there are, and so is a run name that two files (or one file given twice) define. The
+// notes of ExpandScenarioPaths go to stderr unless quiet.
 std::vector<Scenario> LoadAll(const std::vector<std::string>& paths,
                               const std::vector<std::string>& set_args,
-                              const std::vector<std::string>& only = {});
+                              const std::vector<std::string>& only = {}, bool quiet = false);
 // Prepares every scenario (each plant built once, every pre-run check), before any runs.
 std::vector<PreparedRun> PrepareAll(const std::vector<Scenario>& scenarios);
+// One line on stderr per scenario file whose runs are too short for a stability verdict,
+// naming the shortest /task/duration_s that gives one (runner/report.h).
+void WarnShortTracking(const std::vector<Scenario>& scenarios);
 
 }  // namespace fb

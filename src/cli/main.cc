@@ -5,6 +5,7 @@
 // missing model, a full disk, no memory), 1 for an internal error, worded as such.
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -12,8 +13,11 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <new>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "control/plugin_loader.h"
@@ -35,30 +39,121 @@ void PrintError(const std::string& what) {
   std::_Exit(fb::kExitRunFailed);
 }
 
-// CLI11 reports a missing subcommand without naming what was typed instead.
-std::string UnknownCommand(CLI::App& app, int argc, char** argv) {
-  if (argc < 2 || argv[1][0] == '-') return "";
-  const std::string word = argv[1];
-  std::string names;
-  for (const CLI::App* sub : app.get_subcommands({})) {
-    if (sub->check_name(word)) return "";
-    names += (names.empty() ? "" : ", ") + sub->get_name();
+// The command the arguments name: the first word that is not an option or the value of the
+// global --plugin; nullptr when there is none. *word is that word ("" for none).
+CLI::App* CommandOf(CLI::App& app, int argc, char** argv, std::string* word) {
+  word->clear();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plugin") {
+      ++i;
+      continue;
+    }
+    if (a.empty() || a[0] == '-') continue;
+    *word = a;
+    for (CLI::App* sub : app.get_subcommands({}))
+      if (sub->check_name(a)) return sub;
+    return nullptr;
   }
-  return "unknown command " + fb::Quoted(word) + "; the commands are: " + names;
+  return nullptr;
+}
+
+std::vector<std::string> CommandNames(CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  return names;
+}
+
+// "unknown command "rnu" (did you mean run?); the commands are: run, validate, ...".
+std::string UnknownCommand(CLI::App& app, const std::string& word) {
+  const std::vector<std::string> names = CommandNames(app);
+  return "unknown command " + fb::Quoted(word) + fb::DidYouMean(word, names) +
+         "; the commands are: " + fb::NameList(names) + "; see forcebench help";
+}
+
+// The option names a command accepts ("--out", "-o"), its own and the program's.
+std::vector<std::string> OptionNames(const CLI::App& app, const CLI::App* cmd) {
+  std::vector<std::string> names;
+  for (const CLI::App* a : {cmd, &app}) {
+    if (a == nullptr) continue;
+    for (const CLI::Option* o : a->get_options()) {
+      for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+      for (const std::string& sn : o->get_snames()) names.push_back("-" + sn);
+    }
+  }
+  return names;
+}
+
+// "unknown option --outt (did you mean --out?)" for each argument that names no option of the
+// command (nor of the program), or "" when every one does. The value of an option that takes
+// one is skipped only for --plugin: this is asked after CLI11 failed, to name the likelier cause.
+std::string UnknownOptions(const CLI::App& app, const CLI::App* cmd, int argc, char** argv) {
+  const std::vector<std::string> options = OptionNames(app, cmd);
+  std::string what;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plugin") ++i;
+    if (a.size() < 2 || a[0] != '-' || a == "--") continue;
+    const std::string name = a.substr(0, a.find('='));
+    if (std::find(options.begin(), options.end(), name) != options.end()) continue;
+    // A cluster of short flags (-qh) or a negative number is not a misspelt long option.
+    if (a[1] != '-') continue;
+    what += (what.empty() ? "" : "; ") + ("unknown option " + name + fb::DidYouMean(name, options));
+  }
+  return what;
+}
+
+// CLI11's message in the project's words: what is wrong, with the command it concerns and
+// where its help is. "run: unknown option --outt (did you mean --out?); see forcebench help run"
+std::string ParseErrorText(const CLI::ParseError& e, CLI::App& app, const CLI::App* cmd, int argc,
+                           char** argv) {
+  std::string what = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    // "The following argument(s) was/were not expected: A B"
+    const std::size_t colon = what.find(": ");
+    std::istringstream items(colon == std::string::npos ? what : what.substr(colon + 2));
+    const std::vector<std::string> options = OptionNames(app, cmd);
+    what.clear();
+    for (std::string item; items >> item;) {
+      what += what.empty() ? "" : "; ";
+      if (item.size() > 1 && item[0] == '-')
+        what += "unknown option " + item + fb::DidYouMean(item.substr(0, item.find('=')), options);
+      else
+        what += "unexpected argument " + fb::Quoted(item);
+    }
+  } else if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
+    // CLI11 asks for what is missing before it names what it did not know: a misspelt option
+    // is the likelier cause.
+    const std::string unknown = UnknownOptions(app, cmd, argc, argv);
+    if (!unknown.empty())
+      what = unknown;
+    else if (cmd == nullptr)
+      what = "give a command: " + fb::NameList(CommandNames(app));
+  } else if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr &&
+             what.rfind("Could not convert: ", 0) == 0) {
+    // "Could not convert: --jobs = abc"
+    const std::string rest = what.substr(19);
+    const std::size_t eq = rest.find(" = ");
+    if (eq != std::string::npos)
+      what = rest.substr(0, eq) + ": " + fb::Quoted(rest.substr(eq + 3)) + " is not a valid value";
+  }
+  if (cmd == nullptr) return what + "; see forcebench help";
+  return cmd->get_name() + ": " + what + "; see forcebench help " + cmd->get_name();
 }
 
 int Run(CLI::App& app, int argc, char** argv, const int& exit_code) {
+  std::string word;
+  const CLI::App* cmd = CommandOf(app, argc, argv, &word);
   try {
-    const std::string unknown = UnknownCommand(app, argc, argv);
-    if (!unknown.empty()) {
-      PrintError(unknown);
+    if (cmd == nullptr && !word.empty()) {
+      PrintError(UnknownCommand(app, word));
       return fb::kExitBadInput;
     }
     app.parse(argc, argv);
     return exit_code;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    PrintError(std::string(e.what()) + " (forcebench --help lists the options)");
+    PrintError(ParseErrorText(e, app, cmd, argc, argv));
     return fb::kExitBadInput;
   } catch (const fb::InputError& e) {
     PrintError(e.what());
@@ -89,6 +184,33 @@ std::string VersionText() {
          (!can && FB_HAVE_RENDER ? " (" + fb::RenderingUnavailableReason() + ")" : "") + ")";
 }
 
+// forcebench help [COMMAND]: what forcebench --help or forcebench COMMAND --help prints.
+void AddHelpCommand(CLI::App& app, int* exit_code) {
+  auto topic = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "help",
+      "Print the commands, or one command's options (the same as forcebench COMMAND "
+      "--help)");
+  cmd->add_option("COMMAND", *topic, "the command to describe")->type_name("");
+  cmd->callback([&app, topic, exit_code] {
+    const std::string prog = app.get_name();
+    if (topic->empty()) {
+      std::fputs(app.get_formatter()->make_help(&app, prog, CLI::AppFormatMode::Normal).c_str(),
+                 stdout);
+    } else {
+      const CLI::App* sub = nullptr;
+      for (const CLI::App* s : app.get_subcommands({}))
+        if (s->check_name(*topic)) sub = s;
+      if (sub == nullptr) throw fb::InputError("help: " + UnknownCommand(app, *topic));
+      std::fputs(sub->get_formatter()
+                     ->make_help(sub, prog + " " + sub->get_name(), CLI::AppFormatMode::Normal)
+                     .c_str(),
+                 stdout);
+    }
+    *exit_code = fb::kExitOk;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,18 +223,24 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::function<std::string()>(VersionText),
                          "print the version and what this build has");
     app.require_subcommand(1);
-    // Controller plugins (control/plugin.h), loaded before any command runs; --plugin may also
-    // follow the command (fallthrough).
-    std::vector<std::string> plugins;
-    app.add_option("--plugin", plugins,
-                   "load controllers from a plugin (.so) or a folder of them; repeatable, before "
-                   "or after the command; FORCEBENCH_PLUGINS=PATH:PATH adds more")
+    // Controller plugins (control/plugin.h), loaded before any command runs. Each command that
+    // loads controllers has its own --plugin (fb::AddPluginOption); this one takes it before
+    // the command.
+    app.add_option_function<std::vector<std::string>>(
+           "--plugin",
+           [](const std::vector<std::string>& paths) {
+             auto& all = fb::PluginArguments();
+             all.insert(all.end(), paths.begin(), paths.end());
+           },
+           "load controllers from a plugin (.so) or a folder of them, before the command (the "
+           "commands that load controllers also take it after); repeatable; "
+           "FORCEBENCH_PLUGINS=PATH:PATH adds more")
         ->type_name("PATH")
         ->allow_extra_args(false);  // one path per --plugin: what follows is the command's
     app.fallthrough();
-    app.parse_complete_callback([&plugins] {
+    app.parse_complete_callback([] {
       fb::LoadPlugins(fb::PluginPathsFromEnvironment());
-      fb::LoadPlugins(plugins);
+      fb::LoadPlugins(fb::PluginArguments());
     });
     int exit_code = fb::kExitOk;
     fb::AddRunCommand(app, &exit_code);
@@ -125,6 +253,7 @@ int main(int argc, char** argv) {
     fb::AddCheckControllerCommand(app, &exit_code);
     fb::AddTuneCommand(app, &exit_code);
     fb::AddBenchCommand(app, &exit_code);
+    AddHelpCommand(app, &exit_code);
     rc = Run(app, argc, argv, exit_code);
   }
   // Output that did not arrive (a full disk, a closed pipe) is a failure, not a success.

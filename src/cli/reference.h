@@ -1,5 +1,5 @@
 // The scenario reference in Markdown, printed from the parameter declarations themselves
-// (`forcebench list --markdown`); docs/reference/scenario.md is its output, checked by a test.
+// (`forcebench list --reference`); docs/reference/scenario.md is its output, checked by a test.
 #pragma once
 
 #include <cstdio>

@@ -1,5 +1,6 @@
-// The summary table printed after runs: one row per run, its outcome and stability verdict,
-// headline metrics of the true force and the mean σ during the approach and the tracking window.
+// The summary of runs: one row per run, its outcome and stability verdict, headline metrics of
+// the true force and the mean σ during the approach and the tracking window; printed as the
+// table after runs and written as summary.csv, both from one list of columns.
 #pragma once
 
 #include <cstdio>
@@ -19,5 +20,8 @@ struct SummaryRow {
 
 SummaryRow SummaryRowFrom(const Scenario& s, const nlohmann::ordered_json& metrics);
 void PrintSummary(const std::vector<SummaryRow>& rows, std::FILE* out);
+// The same rows as CSV: a header of the columns' names (with units) and one line per row; a
+// value that does not exist is empty.
+std::string SummaryCsv(const std::vector<SummaryRow>& rows);
 
 }  // namespace fb

@@ -1,5 +1,7 @@
 #include "core/text.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 namespace fb {
@@ -110,6 +112,59 @@ std::string OneLine(std::string_view s, std::size_t max_bytes) {
 
 std::string Quoted(std::string_view s, std::size_t max_bytes) {
   return "\"" + OneLine(s, max_bytes) + "\"";
+}
+
+namespace {
+
+// Optimal string alignment distance, case-insensitive.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+}  // namespace
+
+std::string ClosestName(const std::string& word, const std::vector<std::string>& candidates) {
+  // Names and keys are short; a long word is no typo of one (and would cost n x m).
+  if (word.empty() || word.size() > 200) return "";
+  std::string best;
+  std::size_t best_d = 0;
+  for (const std::string& c : candidates) {
+    if (c.empty() || c == word || c.size() > 200) continue;
+    const std::size_t d = EditDistance(word, c);
+    const std::size_t allowed = std::max<std::size_t>(1, std::max(word.size(), c.size()) / 3);
+    if (d <= allowed && (best.empty() || d < best_d)) {
+      best = c;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string c = ClosestName(word, candidates);
+  return c.empty() ? "" : " (did you mean " + c + "?)";
+}
+
+std::string NameList(const std::vector<std::string>& names, std::size_t max_names) {
+  std::string s;
+  const std::size_t shown = names.size() > max_names ? max_names : names.size();
+  for (std::size_t i = 0; i < shown; ++i) s += (i ? ", " : "") + names[i];
+  if (shown < names.size())
+    s += (shown ? " and " : "") + std::to_string(names.size() - shown) + " more";
+  return s;
 }
 
 }  // namespace fb

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fb {
 
@@ -31,5 +32,15 @@ std::string OneLine(std::string_view s, std::size_t max_bytes = 2000);
 
 // OneLine of s in double quotes, for echoing a user's value or key ("\"ab\\ncd\"").
 std::string Quoted(std::string_view s, std::size_t max_bytes = 60);
+
+// The candidate closest to word by edit distance (insertions, deletions, substitutions and
+// swaps of two neighbours, ignoring case), when it is close enough to be a likely typo: at most
+// a third of the longer name's characters differ (at least one). "" when none is.
+std::string ClosestName(const std::string& word, const std::vector<std::string>& candidates);
+// " (did you mean NAME?)" for ClosestName, or "" when there is none.
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+// "a, b, c": the names joined by ", "; past max_names, the rest counted ("a, b and 40 more").
+std::string NameList(const std::vector<std::string>& names, std::size_t max_names = 1000);
 
 }  // namespace fb

@@ -22,12 +22,71 @@ struct Segment {
 };
 
 std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof(buf), fmt, a, b, c);
   return buf;
 }
 
+// Half-width h of the centred moving average, in samples.
+std::size_t HalfWindow(const StabilityConfig& sc, double period_s) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(sc.detrend_s / period_s / 2.0)));
+}
+
+// The first and last segment_fraction of the tracking window.
+void Segments(const Window& w, const StabilityConfig& sc, Window* start, Window* end) {
+  const double len = (w.t1_s - w.t0_s) * sc.segment_fraction;
+  *start = Window{w.t0_s, w.t0_s + len};
+  *end = Window{w.t1_s - len, w.t1_s};
+}
+
+// Sample k of n has its whole averaging window [k - h, k + h] inside the series.
+bool WholeWindow(std::size_t k, std::size_t n, std::size_t h) { return k >= h && k + h < n; }
+
+JudgedSamples Count(const double* t, std::size_t n, const MetricsConfig& cfg,
+                    const StabilityConfig& sc) {
+  const std::size_t h = HalfWindow(sc, cfg.period_s);
+  Window a, b;
+  Segments(cfg.tracking, sc, &a, &b);
+  JudgedSamples js;
+  js.needed = 2 * h + 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!WholeWindow(k, n, h)) continue;
+    if (a.Contains(t[k])) ++js.start;
+    if (b.Contains(t[k])) ++js.end;
+  }
+  return js;
+}
+
 }  // namespace
+
+JudgedSamples CountJudgedSamples(const std::vector<double>& t, const MetricsConfig& cfg,
+                                 const StabilityConfig& sc) {
+  return Count(t.data(), t.size(), cfg, sc);
+}
+
+Tick ShortestJudgedTicks(double tracking_from_s, double period_s, const StabilityConfig& sc) {
+  if (!(period_s > 0.0) || !std::isfinite(tracking_from_s) || tracking_from_s < 0.0) return 0;
+  const double h = static_cast<double>(HalfWindow(sc, period_s));
+  // The end segment holds about len/T samples, h of them without their whole window, and needs
+  // 2h + 1: no run shorter than t0 + 3h·T/fraction can do; one of t0 + (3h + 3)·T/fraction
+  // (the start segment short of h samples too) always does.
+  const double lo_s = tracking_from_s + 3.0 * h * period_s / sc.segment_fraction;
+  const double hi_s = tracking_from_s + (3.0 * h + 3.0) * period_s / sc.segment_fraction;
+  const Tick lo = std::max<Tick>(1, static_cast<Tick>(std::floor(lo_s / period_s)) - 1);
+  const Tick hi = static_cast<Tick>(std::ceil(hi_s / period_s)) + 2;
+  std::vector<double> t;
+  t.reserve(static_cast<std::size_t>(std::max<Tick>(hi, 0)));
+  for (Tick n = lo; n <= hi; ++n) {
+    while (static_cast<Tick>(t.size()) < n)
+      t.push_back(TickTime(static_cast<Tick>(t.size()), period_s));
+    MetricsConfig cfg;
+    cfg.period_s = period_s;
+    cfg.tracking = Window{tracking_from_s, TickTime(n, period_s)};
+    if (!(cfg.tracking.t0_s < cfg.tracking.t1_s)) continue;
+    if (Count(t.data(), t.size(), cfg, sc).Enough()) return n;
+  }
+  return 0;
+}
 
 const char* VerdictName(Verdict v) {
   switch (v) {
@@ -48,9 +107,7 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
                            const StabilityConfig& sc) {
   Stability s;
   const Window& w = cfg.tracking;
-  const double len = (w.t1_s - w.t0_s) * sc.segment_fraction;
-  s.start = Window{w.t0_s, w.t0_s + len};
-  s.end = Window{w.t1_s - len, w.t1_s};
+  Segments(w, sc, &s.start, &s.end);
   const std::size_t n = t.size();
 
   for (std::size_t k = 0; k < n; ++k)
@@ -62,8 +119,7 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
   s.contact_losses = ContactLossesIn(t, f, cfg, w).count;
 
   // Centred moving average of Δf over 2h + 1 samples, from prefix sums.
-  const std::size_t h =
-      static_cast<std::size_t>(std::max(1.0, std::round(sc.detrend_s / cfg.period_s / 2.0)));
+  const std::size_t h = HalfWindow(sc, cfg.period_s);
   std::vector<double> sum(n + 1, 0.0);
   for (std::size_t k = 0; k < n; ++k) sum[k + 1] = sum[k] + (f[k] - f_d[k]);
   const double width = static_cast<double>(2 * h + 1);
@@ -82,7 +138,7 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
       g->f_d_sum += f_d[k];
       ++g->all;
       if (std::fabs(e) > band * std::fabs(f_d[k])) g->within_band = false;
-      if (k < h || k + h >= n) continue;
+      if (!WholeWindow(k, n, h)) continue;
       const double r = e - (sum[k + h + 1] - sum[k - h]) / width;
       g->sum_sq += r * r;
       ++g->samples;
@@ -97,7 +153,7 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
   s.amplitude_start_N = a.Amplitude();
   s.amplitude_end_N = b.Amplitude();
 
-  const bool judged = a.samples >= 2 * h + 1 && b.samples >= 2 * h + 1;
+  const JudgedSamples judged = CountJudgedSamples(t, cfg, sc);
   if (b.all > 0) {
     const double f_d_end = std::fabs(b.f_d_sum / static_cast<double>(b.all));
     s.amplitude_min_N = sc.oscillation_pct / 100.0 * f_d_end;
@@ -130,10 +186,20 @@ Stability ComputeStability(const std::vector<double>& t, const std::vector<doubl
     s.reason = Format("contact lost while tracking and not regained by t = %g s", t[last]);
     return s;
   }
-  if (!judged) {
+  if (!judged.Enough()) {
     s.verdict = Verdict::kUndetermined;
+    if (!(w.t0_s < w.t1_s)) {
+      s.reason = "the tracking window is empty: the run ends before it starts";
+      return s;
+    }
     s.reason = Format("the tracking window holds too little of the run to judge (%g s)",
-                      static_cast<double>(std::min(a.samples, b.samples)) * cfg.period_s);
+                      static_cast<double>(std::min(judged.start, judged.end)) * cfg.period_s);
+    // A series that reached the window's end was too short; one that did not ended early.
+    if (n > 0 && t[n - 1] + 1.5 * cfg.period_s < w.t1_s) {
+      s.reason += Format(": the run ended at t = %g s, before its tracking window did", t[n - 1]);
+    } else if (const Tick need = ShortestJudgedTicks(w.t0_s, cfg.period_s, sc); need > 0) {
+      s.reason += Format("; a verdict needs duration_s >= %g s", TickTime(need, cfg.period_s));
+    }
     return s;
   }
   const bool oscillates =

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/ticks.h"
 #include "metrics/force_metrics.h"
 
 namespace fb {
@@ -98,5 +99,20 @@ struct Stability {
 Stability ComputeStability(const std::vector<double>& t, const std::vector<double>& f,
                            const std::vector<double>& f_d, const MetricsConfig& cfg,
                            const StabilityConfig& sc = {});
+
+// The samples of the start and end segments the verdict can use, those whose whole averaging
+// window was recorded, and how many each segment needs (one averaging window, 2h + 1): with
+// fewer in either, the verdict is undetermined. t: the sample times of the series.
+struct JudgedSamples {
+  std::size_t start = 0, end = 0, needed = 0;
+  bool Enough() const { return start >= needed && end >= needed; }
+};
+JudgedSamples CountJudgedSamples(const std::vector<double>& t, const MetricsConfig& cfg,
+                                 const StabilityConfig& sc = {});
+
+// The fewest ticks n a run needs for a verdict (samples t_k = k·period_s, k < n) when its
+// tracking window starts at tracking_from_s and lasts to the end of the run, by
+// CountJudgedSamples itself; 0 when no length gives one.
+Tick ShortestJudgedTicks(double tracking_from_s, double period_s, const StabilityConfig& sc = {});
 
 }  // namespace fb

@@ -88,6 +88,13 @@ MetricsConfig MetricsConfigOf(const Scenario& s) {
   return cfg;
 }
 
+double ShortestJudgedDuration(const Scenario& s) {
+  const MetricsParams& mp = s.metrics.As<MetricsParams>();
+  // The window starts here once the run lasts past it (MetricsConfigOf clips it to the end).
+  const double from = s.task.tracking_start_s + mp.settling_allowance_s;
+  return TickTime(ShortestJudgedTicks(from, s.period_s(), mp.stability), s.period_s());
+}
+
 namespace {
 
 // The approach: from the start until the first true contact (all of the contact window when

@@ -20,6 +20,10 @@ inline constexpr int kMetricsSchemaVersion = 3;
 // The metric windows and thresholds of s (its /metrics section).
 MetricsConfig MetricsConfigOf(const Scenario& s);
 
+// The shortest /task/duration_s [s] that gives s a stability verdict (ShortestJudgedTicks with
+// s's tracking window and /metrics keys); 0 when no duration does.
+double ShortestJudgedDuration(const Scenario& s);
+
 // Fills r->force_true, r->force_measured, r->stability and r->telemetry from r->series.
 void ComputeRunMetrics(const Scenario& s, const std::vector<std::string>& telemetry_names,
                        RunResult* r);

@@ -128,6 +128,7 @@ RunResult Simulate(PreparedRun& prepared, const RunOptions& opt) {
   sensor.Reset();
   plant.Reset();
   const double z_d = plant.InitialZ();
+  if (opt.before_first_tick) opt.before_first_tick();
   const auto t_start = std::chrono::steady_clock::now();
   const double cpu_start = ThreadCpuSeconds();
   long long steps = 0;

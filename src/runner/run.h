@@ -38,6 +38,9 @@ struct RunOptions {
   bool key_frames = true;
   // Called now and then with (tick, total ticks); for a progress line.
   std::function<void(Tick, Tick)> progress;
+  // Called once everything of the run is set up, right before its first tick: what is said
+  // here follows every error the run's set-up can raise.
+  std::function<void()> before_first_tick;
   // When set and it becomes true, the run stops at the next tick boundary with outcome
   // kInterrupted (e.g. from a signal handler).
   const std::atomic<bool>* stop = nullptr;

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "core/text.h"
 #include "scenario/json_strict.h"
 
 namespace fb {
@@ -21,14 +22,15 @@ void KeyTableReader::CheckKeys(const json& obj, const char* section, const std::
     Fail(ptr.empty() ? "/" : ptr, "expected an object, got " + DescribeJson(obj));
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     bool known = false;
-    std::string allowed;
+    std::vector<std::string> allowed;
     for (const KeyDoc& k : *keys_) {
       if (std::strcmp(k.section, section) != 0) continue;
-      allowed += (allowed.empty() ? "" : ", ") + std::string(k.key);
+      allowed.push_back(k.key);
       if (it.key() == k.key) known = true;
     }
     if (!known)
-      Fail(ptr + "/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
+      Fail(ptr + "/" + PointerToken(it.key()), "unknown key" + DidYouMean(it.key(), allowed) +
+                                                   "; allowed keys here: " + NameList(allowed));
   }
   for (const KeyDoc& k : *keys_)
     if (std::strcmp(k.section, section) == 0 && k.def[0] == '\0' && !obj.contains(k.key))
@@ -88,7 +90,7 @@ std::string KeyTableReader::OneOf(const json& j, const std::string& ptr,
     if (v == a) return v;
     list += (list.empty() ? "" : ", ") + a;
   }
-  Fail(ptr, "\"" + v + "\" is not one of: " + list);
+  Fail(ptr, "\"" + v + "\" is not one of: " + list + DidYouMean(v, allowed));
 }
 
 std::vector<std::string> KeyTableReader::Strings(const json& j, const std::string& ptr) const {
@@ -110,7 +112,8 @@ std::vector<Override> KeyTableReader::Overrides(const json& j, const std::string
   if (!j.is_object()) Fail(ptr, "expected an object of pointer: value");
   std::vector<Override> out;
   for (auto it = j.begin(); it != j.end(); ++it)
-    out.push_back({Pointer(json(it.key()), ptr + "/" + PointerToken(it.key())), it.value()});
+    out.push_back({Pointer(json(it.key()), ptr + "/" + PointerToken(it.key())), it.value(),
+                   ptr + "/" + PointerToken(it.key()) + " of " + source_});
   return out;
 }
 

@@ -32,12 +32,17 @@ bool Covers(const std::string& prefix, const std::string& ptr) {
 
 bool IsVariantsPointer(const std::string& ptr) { return Covers("/variants", ptr); }
 
+// "--set /task/force_N", or where else the override comes from.
+std::string OverrideName(const Override& o) {
+  return o.origin.empty() ? "--set " + o.pointer : o.origin;
+}
+
 // Where a message points. A value a variant brought into the merged document is blamed on
 // /variants/N/...; a value from --set says so.
 class Context {
  public:
   Context(std::string source, const std::vector<Override>& overrides) : source_(std::move(source)) {
-    for (const Override& o : overrides) overridden_.push_back(o.pointer);
+    for (const Override& o : overrides) overridden_.push_back({o.pointer, OverrideName(o)});
   }
 
   // The same context for the merged document of variant `index`, whose values at the pointers
@@ -57,15 +62,16 @@ class Context {
     };
     // A --set outside /variants is applied after the merge: its value wins over the variant's.
     std::vector<std::string> after_merge;
-    for (const std::string& o : overridden_)
+    for (const auto& [o, origin] : overridden_)
       if (!IsVariantsPointer(o)) after_merge.push_back(o);
     if (!variant_prefix_.empty() && !covered(after_merge, ptr) && covered(from_variant_, ptr))
       shown = variant_prefix_ + ptr;
     std::string m = msg;
-    // The value comes from --set when the --set wrote it, or wrote something inside it.
-    for (const std::string& o : overridden_)
-      if (Covers(o, shown) || (!shown.empty() && Covers(shown, o))) {
-        m += " (the value comes from --set " + o + ")";
+    // The value comes from an override when it wrote the value, or wrote something inside it;
+    // the last one applied wins.
+    for (auto o = overridden_.rbegin(); o != overridden_.rend(); ++o)
+      if (Covers(o->first, shown) || (!shown.empty() && Covers(shown, o->first))) {
+        m += " (the value comes from " + o->second + ")";
         break;
       }
     throw InputErrorAt(source_, shown, m);
@@ -75,16 +81,20 @@ class Context {
 
  private:
   std::string source_;
-  std::vector<std::string> overridden_;
+  std::vector<std::pair<std::string, std::string>> overridden_;  // (pointer, where it came from)
   std::string variant_prefix_;  // "/variants/N" while validating variant N, else ""
   std::vector<std::string> from_variant_;
 };
 
-std::string AllowedKeys(const ParamTable& table, const std::vector<std::string>& extra) {
-  std::string s;
-  for (const std::string& e : extra) s += (s.empty() ? "" : ", ") + e;
-  for (const ParamSpec& p : table) s += (s.empty() ? "" : ", ") + p.name;
-  return s;
+std::vector<std::string> KeyNames(const ParamTable& table, const std::vector<std::string>& extra) {
+  std::vector<std::string> names = extra;
+  for (const ParamSpec& p : table) names.push_back(p.name);
+  return names;
+}
+
+// "unknown key (did you mean duration_s?); allowed keys here: force_N, ..."
+std::string UnknownKey(const std::string& key, const std::vector<std::string>& allowed) {
+  return "unknown key" + DidYouMean(key, allowed) + "; allowed keys here: " + NameList(allowed);
 }
 
 void ExpectObject(const Context& cx, const json& j, const std::string& ptr) {
@@ -100,14 +110,15 @@ void ReadTable(const Context& cx, const json& obj, const ParamTable& table, cons
     if (std::find(extra.begin(), extra.end(), key) != extra.end()) continue;
     const std::string kptr = ptr + "/" + PointerToken(key);
     const ParamSpec* spec = FindParam(table, key);
-    if (!spec) cx.Fail(kptr, "unknown key; allowed keys here: " + AllowedKeys(table, extra));
+    if (!spec) cx.Fail(kptr, UnknownKey(key, KeyNames(table, extra)));
     const json& v = it.value();
     switch (spec->kind) {
       case ParamKind::kChoice: {
         if (!v.is_string()) cx.Fail(kptr, "expected a string, got " + DescribeJson(v));
         const std::string s = v.get<std::string>();
         if (std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
-          cx.Fail(kptr, "\"" + s + "\" is not allowed; expected " + spec->RangeText());
+          cx.Fail(kptr, "\"" + s + "\" is not allowed; expected " + spec->RangeText() +
+                            DidYouMean(s, spec->choices));
         values->SetChoice(key, s);
         break;
       }
@@ -178,9 +189,9 @@ Section ReadTyped(const Context& cx, const json& doc, const std::string& key,
   }
   const SectionType* t = FindType(types, s.type);
   if (!t) {
-    std::string names;
-    for (const SectionType& e : types) names += (names.empty() ? "" : ", ") + e.name;
-    cx.Fail(ptr + "/type", "unknown type " + Quoted(s.type) + "; expected one of: " + names);
+    const std::vector<std::string> names = TypeNames(types);
+    cx.Fail(ptr + "/type", "unknown type " + Quoted(s.type) + DidYouMean(s.type, names) +
+                               "; expected one of: " + NameList(names));
   }
   ParamValues values = ParamValues::Defaults(t->table);
   ReadTable(cx, obj, t->table, ptr, &values, {"type"});
@@ -234,6 +245,7 @@ Preset FindPreset(const Context& cx, const ScenarioSchema& schema, const std::st
   if (!FindNamedPreset(schema.controllers, ref, controller, mode, &p))
     cx.Fail(ptr, "no preset " + Quoted(ref) + " for controller \"" + controller + "\"" +
                      (mode.empty() ? "" : " in mode \"" + mode + "\"") +
+                     DidYouMean(ref, PresetNamesFor(schema.controllers, controller, mode)) +
                      " (forcebench list shows the presets)");
   return p;
 }
@@ -282,11 +294,7 @@ ControllerSection ReadController(const Context& cx, const ScenarioSchema& schema
   ControllerSection c;
   c.type = obj["type"].get<std::string>();
   const SectionType* entry = FindType(schema.controllers, c.type);
-  if (!entry) {
-    std::string names;
-    for (const SectionType& e : schema.controllers) names += (names.empty() ? "" : ", ") + e.name;
-    cx.Fail(ptr + "/type", "unknown controller " + Quoted(c.type) + "; registered: " + names);
-  }
+  if (!entry) cx.Fail(ptr + "/type", UnknownController(c.type, schema.controllers));
   const ParamTable& table = entry->table;
   ParamValues values = ParamValues::Defaults(table);
   Preset preset;
@@ -468,13 +476,14 @@ std::vector<std::string> PointerTokens(const std::string& pointer) {
 // Sets the value at o.pointer, creating missing objects on the way (validation then checks
 // every key). An array element is named by its index; the array's size appends.
 void ApplyOverride(const Context& cx, json& doc, const Override& o) {
+  const std::string name = OverrideName(o);
   try {
     (void)json::json_pointer(o.pointer);
   } catch (const json::exception&) {
-    throw InputError("--set " + o.pointer + ": not a JSON pointer (expected /section/key)");
+    throw InputError(name + ": not a JSON pointer (expected /section/key)");
   }
   const std::vector<std::string> tokens = PointerTokens(o.pointer);
-  if (tokens.empty()) throw InputError("--set: the pointer must name a key, e.g. /task/force_N");
+  if (tokens.empty()) throw InputError(name + ": the pointer must name a key, e.g. /task/force_N");
   json* node = &doc;
   std::string at;  // the pointer walked so far
   for (const std::string& t : tokens) {
@@ -488,13 +497,13 @@ void ApplyOverride(const Context& cx, json& doc, const Override& o) {
           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
       const std::size_t index = digits ? std::stoul(t) : n + 1;
       if (index > n)
-        throw InputError("--set " + o.pointer + ": " + at + " is an array of " + std::to_string(n) +
-                         " in " + cx.source() + "; expected an index from 0 to " +
-                         std::to_string(n) + " (" + std::to_string(n) + " appends)");
+        throw InputError(name + ": " + at + " is an array of " + std::to_string(n) + " in " +
+                         cx.source() + "; expected an index from 0 to " + std::to_string(n) + " (" +
+                         std::to_string(n) + " appends)");
       if (index == n) node->push_back(json());
       node = &(*node)[index];
     } else {
-      throw InputError("--set " + o.pointer + ": " + at + " is not an object in " + cx.source());
+      throw InputError(name + ": " + at + " is not an object in " + cx.source());
     }
     at += "/" + PointerToken(t);
   }
@@ -528,11 +537,8 @@ std::string CheckHeader(const Context& cx, const json& doc) {
       "schema_version", "name", "description", "seed",    "plant",   "workpiece", "physics",
       "control",        "task", "sensor",      "metrics", "outputs", "variants"};
   for (auto it = doc.begin(); it != doc.end(); ++it)
-    if (std::find(kTop.begin(), kTop.end(), it.key()) == kTop.end()) {
-      std::string allowed;
-      for (const std::string& k : kTop) allowed += (allowed.empty() ? "" : ", ") + k;
-      cx.Fail("/" + PointerToken(it.key()), "unknown key; allowed keys here: " + allowed);
-    }
+    if (std::find(kTop.begin(), kTop.end(), it.key()) == kTop.end())
+      cx.Fail("/" + PointerToken(it.key()), UnknownKey(it.key(), kTop));
   if (!doc.contains("schema_version"))
     cx.Fail("/schema_version",
             "missing; this forcebench reads schema_version " + std::to_string(kSchemaVersion));
@@ -600,9 +606,13 @@ std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const json&
         if (it.key() == "name") continue;
         const auto& keys = SectionKeys();
         if (it.key() != "description" && it.key() != "seed" &&
-            std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+            std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
+          std::vector<std::string> allowed = {"name", "description", "seed"};
+          allowed.insert(allowed.end(), keys.begin(), keys.end());
           cx.Fail(vptr + "/" + PointerToken(it.key()),
-                  "unknown key; a variant may set name, description, seed and the sections");
+                  "unknown key" + DidYouMean(it.key(), allowed) +
+                      "; a variant may set name, description, seed and the sections");
+        }
         json patch = json::object();
         patch[it.key()] = it.value();
         MergeInto(merged, patch, "", &from_variant);
@@ -622,6 +632,17 @@ std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const json&
     out.push_back(Validate(p.cx, schema, p.doc, CheckHeader(p.cx, p.doc) + p.suffix));
   }
   return out;
+}
+
+std::vector<std::string> RunNamesOf(const json& doc) {
+  if (!doc.is_object() || !doc.contains("name") || !doc["name"].is_string()) return {};
+  const std::string name = doc["name"].get<std::string>();
+  if (!doc.contains("variants") || !doc["variants"].is_array()) return {name};
+  std::vector<std::string> names;
+  for (const json& v : doc["variants"])
+    if (v.is_object() && v.contains("name") && v["name"].is_string())
+      names.push_back(name + "-" + v["name"].get<std::string>());
+  return names;
 }
 
 std::vector<Scenario> LoadScenarioFile(const ScenarioSchema& schema, const std::string& path,

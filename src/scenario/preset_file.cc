@@ -29,11 +29,10 @@ constexpr const char* kRuleSigmaMax = "1/sigma_max";
 void CheckKeys(const std::string& source, const json& obj, const std::string& ptr,
                const std::vector<std::string>& allowed) {
   for (auto it = obj.begin(); it != obj.end(); ++it)
-    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-      std::string list;
-      for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
-      Fail(source, ptr + "/" + PointerToken(it.key()), "unknown key; allowed keys here: " + list);
-    }
+    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
+      Fail(source, ptr + "/" + PointerToken(it.key()),
+           "unknown key" + DidYouMean(it.key(), allowed) +
+               "; allowed keys here: " + NameList(allowed));
 }
 
 std::string ReadString(const std::string& source, const json& obj, const std::string& key,
@@ -179,12 +178,7 @@ Preset ReadPresetJson(const json& doc, const std::string& source,
              "or digit, not ending in .json");
   p.controller = ReadString(source, doc, "controller", true);
   const SectionType* entry = FindType(controllers, p.controller);
-  if (!entry) {
-    std::string names;
-    for (const SectionType& e : controllers) names += (names.empty() ? "" : ", ") + e.name;
-    Fail(source, "/controller",
-         "unknown controller " + Quoted(p.controller) + "; registered: " + names);
-  }
+  if (!entry) Fail(source, "/controller", UnknownController(p.controller, controllers));
   const ParamTable& table = entry->table;
   p.mode = ReadString(source, doc, "mode", false);
   const ParamSpec* mode_spec = FindParam(table, "mode");
@@ -330,6 +324,15 @@ bool FindNamedPreset(const std::vector<SectionType>& controllers, const std::str
         return true;
       }
   return false;
+}
+
+std::vector<std::string> PresetNamesFor(const std::vector<SectionType>& controllers,
+                                        const std::string& controller, const std::string& mode) {
+  std::vector<std::string> names;
+  for (const std::string& dir : PresetSearchPath())
+    for (const Preset& p : LoadFolder(dir, controllers))
+      if (p.controller == controller && (p.mode.empty() || p.mode == mode)) names.push_back(p.name);
+  return names;
 }
 
 std::string PresetPathFor(const std::string& ref, const std::string& source) {

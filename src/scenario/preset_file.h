@@ -64,6 +64,9 @@ bool IsPresetPath(const std::string& ref);
 // reported by returning false. A bad file on the way is an InputError naming it.
 bool FindNamedPreset(const std::vector<SectionType>& controllers, const std::string& name,
                      const std::string& controller, const std::string& mode, Preset* out);
+// The names of the presets of the search path for (controller, mode), in search order.
+std::vector<std::string> PresetNamesFor(const std::vector<SectionType>& controllers,
+                                        const std::string& controller, const std::string& mode);
 // The absolute path of a preset file reference made in the scenario file `source` (relative
 // to the scenario's folder when source is a file, else to the current folder).
 std::string PresetPathFor(const std::string& ref, const std::string& source);

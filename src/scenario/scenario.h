@@ -80,6 +80,9 @@ struct Scenario {
 struct Override {
   std::string pointer;
   nlohmann::json value;
+  // Where the value comes from, for messages about it ("axis sigma of sweep.json"); "" is
+  // "--set POINTER".
+  std::string origin;
 };
 // Parses "/json/pointer=VALUE" (VALUE as JSON, else as a bare string); throws InputError naming
 // the text when it is not of that form or not UTF-8.
@@ -93,6 +96,10 @@ Override ParseOverride(const std::string& text);
 std::vector<Scenario> LoadScenarioFile(const ScenarioSchema& schema, const std::string& path,
                                        const std::vector<Override>& overrides = {},
                                        const std::vector<std::string>& only = {});
+
+// The run names a scenario document defines, its name or one per variant, as far as the
+// document has them (nothing is validated): for a message listing what --only could match.
+std::vector<std::string> RunNamesOf(const nlohmann::json& doc);
 
 // Validates an already parsed document (the same rules; used by tests and the loader).
 std::vector<Scenario> LoadScenarioJson(const ScenarioSchema& schema, const nlohmann::json& doc,

@@ -29,5 +29,10 @@ struct ScenarioSchema {
 
 // The entry called name, or nullptr.
 const SectionType* FindType(const std::vector<SectionType>& types, const std::string& name);
+// The names of the entries, in order.
+std::vector<std::string> TypeNames(const std::vector<SectionType>& types);
+// "unknown controller \"damper\"; registered: hi, ahi, dahi, pi (...--plugin...)": the message
+// for a controller name that is not registered, with the closest registered name.
+std::string UnknownController(const std::string& name, const std::vector<SectionType>& controllers);
 
 }  // namespace fb

@@ -8,8 +8,10 @@
 #include "control/registry.h"
 #include "core/errors.h"
 #include "core/rng.h"
+#include "core/text.h"
 #include "runner/run.h"
 #include "runner/schema.h"
+#include "scenario/json_strict.h"
 #include "sweep/hash.h"
 
 namespace fb {
@@ -101,7 +103,7 @@ std::vector<Scenario> LoadBase(const SweepSpec& spec, size_t bi, const SweepBase
 // The sweep's fixed overrides: key frames off (a batch renders no pictures unless the sweep file
 // asks, e.g. "set": {"/outputs/key_frames": true}), then the file's own.
 std::vector<Override> FixedOverrides(const SweepSpec& spec) {
-  std::vector<Override> ov = {{"/outputs/key_frames", false}};
+  std::vector<Override> ov = {{"/outputs/key_frames", false, "the sweep (no key frames)"}};
   ov.insert(ov.end(), spec.set.begin(), spec.set.end());
   return ov;
 }
@@ -183,11 +185,15 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
   std::vector<BaseRun> bases;
   for (size_t bi = 0; bi < spec.bases.size(); ++bi) {
     const SweepBase& b = spec.bases[bi];
+    const std::size_t before = bases.size();
     for (const Scenario& s : LoadBase(spec, bi, b, FixedOverrides(spec), b.only))
       bases.push_back({&b, s.name, s.seed});
-    if (bases.empty() && !b.only.empty())
+    if (bases.size() == before && !b.only.empty()) {
+      const json doc = b.file.empty() ? b.inline_scenario : LoadStrictJsonFile(b.file);
       throw InputErrorAt(spec.source, "/base/" + std::to_string(bi) + "/only",
-                         "no run of the base matches these patterns");
+                         "no run of the base matches these patterns; its runs are: " +
+                             NameList(RunNamesOf(doc), 12));
+    }
   }
   const long long n = static_cast<long long>(bases.size()) * static_cast<long long>(points.size()) *
                       spec.replicates;
@@ -218,13 +224,14 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, int max_tasks) {
         for (size_t k = 0; k < na; ++k) {
           const Axis& a = spec.axes[k];
           t.axes[a.name] = points[pi][k];
-          ov.push_back({a.pointer, points[pi][k]});
+          ov.push_back({a.pointer, points[pi][k], "axis " + a.name});
           if (spec.combine != Combine::kRandom) name += "_" + a.name + ValueText(points[pi][k]);
           where += (where.empty() ? "" : ", ") + a.name + " (" + a.pointer +
                    ") = " + points[pi][k].dump();
         }
         if (spec.replicates > 1) {
-          ov.push_back({"/seed", json(b.seed + static_cast<std::uint64_t>(r))});
+          ov.push_back({"/seed", json(b.seed + static_cast<std::uint64_t>(r)),
+                        "replicate " + std::to_string(r)});
           name += "_r" + std::to_string(r);
         }
         t.name = Sanitized(name);

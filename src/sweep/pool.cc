@@ -22,6 +22,7 @@
 #include "core/errors.h"
 #include "core/file_text.h"
 #include "core/stop_signal.h"
+#include "core/throttle.h"
 
 namespace fb {
 namespace {
@@ -264,6 +265,7 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
     return true;
   };
   // Bookkeeping for a finished task: its crash record, outcome, log line and progress.
+  Throttle redraw(0.1);
   auto finish = [&](const SweepTask& t, double task_s, bool crashed, int status) {
     if (crashed) {
       const bool signaled = WIFSIGNALED(status);
@@ -283,9 +285,11 @@ PoolReport RunLocalPool(const SweepFolder& f, const std::vector<SweepTask>& task
     if (opt.progress) {
       const int width = 30;
       const int fill = static_cast<int>(width * done / std::max<size_t>(todo.size(), 1));
-      std::fprintf(stderr, "\r[%s%s] %d/%zu  %d failed  %s left \033[K",
-                   std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done,
-                   todo.size(), rep.failed, Duration(left).c_str());
+      // At most ten redraws a second, and the last one always.
+      if (redraw.Due(elapsed) || static_cast<size_t>(done) == todo.size())
+        std::fprintf(stderr, "\r[%s%s] %d/%zu  %d failed  %s left \033[K",
+                     std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done,
+                     todo.size(), rep.failed, Duration(left).c_str());
       if (outcome != "completed")
         std::fprintf(stderr, "\r\033[Ksweep: task %s: %s\n", t.name.c_str(), outcome.c_str());
     } else {

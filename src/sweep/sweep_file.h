@@ -81,8 +81,21 @@ struct SweepSpec {
   std::vector<SweepMetric> metrics;
   std::vector<Objective> objectives;
   StabilityRule stability;
+  // Outcomes that are this sweep's results rather than failures (a stability map whose
+  // unstable corner diverges): with them, the sweep exits 0 when every task completed or
+  // ended in one (kExpectableOutcomes).
+  std::vector<std::string> expected_outcomes;
   nlohmann::ordered_json doc;  // the file as loaded (echoed into the sweep folder)
 };
+
+// The run outcomes a sweep may declare expected: those a simulation ends in by itself, not a
+// worker's crash or error.
+inline const std::vector<std::string>& ExpectableOutcomes() {
+  static const std::vector<std::string> kOutcomes = {"diverged", "invalid_output"};
+  return kOutcomes;
+}
+// True when the sweep declares outcome a result (/expected_outcomes).
+bool IsExpectedOutcome(const SweepSpec& spec, const std::string& outcome);
 
 // Loads and checks a sweep file. Throws InputError "<file>: <ptr>: <message>".
 SweepSpec LoadSweepFile(const std::string& path);

@@ -90,10 +90,11 @@ std::string Tag(const std::vector<double>& x) {
 }
 
 std::vector<Override> Overrides(const TuneSpec& spec, const std::vector<double>& x) {
-  std::vector<Override> ov = {{"/outputs/key_frames", false}};
+  std::vector<Override> ov = {{"/outputs/key_frames", false, "the tune (no key frames)"}};
   ov.insert(ov.end(), spec.set.begin(), spec.set.end());
   for (size_t i = 0; i < x.size(); ++i)
-    ov.push_back({"/control/controller/" + spec.parameters[i].name, json(x[i])});
+    ov.push_back({"/control/controller/" + spec.parameters[i].name, json(x[i]),
+                  "the tuned parameter " + spec.parameters[i].name});
   return ov;
 }
 

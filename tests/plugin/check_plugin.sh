@@ -57,7 +57,7 @@ expect "list shows the plugin's controller and where it comes from" 0 \
   "vd-admittance: variable-damping admittance, b = min(b_0 + γ|Δf'|, b_max) (example plugin) (plugin $real)" \
   "$fb" --plugin "$so" list
 expect "--plugin after the command" 0 "b0_N_s_per_m" "$fb" list --plugin "$so"
-expect "the scenario reference" 0 "From the plugin \`$real\`." "$fb" list --markdown --plugin "$so"
+expect "the scenario reference" 0 "From the plugin \`$real\`." "$fb" list --reference --plugin "$so"
 expect "FORCEBENCH_PLUGINS with a folder" 0 "(plugin $real)" \
   env FORCEBENCH_PLUGINS="$tmp/example" "$fb" list
 expect "the same plugin twice is loaded once" 0 "vd-admittance" \
@@ -68,6 +68,13 @@ sed 's/^/      /' "$tmp/out.txt"
 expect "metrics.json names the plugin" 0 "completed $real" python3 -c "
 import json; m = json.load(open('$tmp/results/plugin-slider-plane-vd-admittance/metrics.json'))
 print(m['outcome']['status'], m['controller']['plugin'])"
+expect "the example's runs are long enough to settle" 0 "settled settled" python3 -c "
+import json
+print(*(json.load(open('$tmp/results/plugin-slider-plane-%s/metrics.json' % r))['stability']
+        ['verdict'] for r in ('hi', 'vd-admittance')))"
+expect "run names --plugin in its help" 0 "--plugin PATH" "$fb" run --help
+expect "without the plugin, the message says how to load one" 2 "registered with --plugin FILE" \
+  "$fb" run plane.json --out "$tmp/none"
 expect "a sweep on 2 forked workers" 0 "3 tasks: 3 run, 0 reused, 0 not completed" \
   "$fb" sweep gamma.sweep.json -j 2 --plugin "$so" --out "$tmp/sweeps"
 expect "the sweep's summary" 0 "3" bash -c \
