@@ -110,6 +110,14 @@ TEST(FileKinds, ABrokenFileInAFolderIsNotSkipped) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(Has(r.err, dir + "/a.json:1:")) << r.err;
   EXPECT_EQ(Lines(r.err), 1u) << r.err;
+  // A scenario's misspelt section named like a preset's key, but not of its type, stays a
+  // scenario: its loader names the key.
+  test::WriteFile(dir + "/a.json", R"({"schema_version": 1, "name": "a",
+    "controller": {"type": "hi"}})");
+  const auto typo = test::RunCli("validate '" + dir + "'");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_TRUE(Has(typo.err, dir + "/a.json: /controller: unknown key (did you mean control?)"))
+      << typo.err;
 }
 
 TEST(FileKinds, ListGroupsTheFilesByKind) {

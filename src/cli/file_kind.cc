@@ -13,21 +13,40 @@ namespace {
 using json = nlohmann::json;
 
 // How each kind is told from a document: the value of its `kind` key, or a top-level key only
-// it has. Tried in this order; a document none of them fits is a scenario.
+// it has, with the type that kind gives it (a scenario whose misspelt section happens to share
+// a name is still a scenario, and its loader names the key). Tried in this order; a document
+// none of them fits is a scenario.
+enum class Type { kArray, kObject, kString, kAny };
 struct Signature {
   FileKind kind;
   const char* kind_value;  // "" when the kind has no `kind` key
-  std::vector<const char*> keys;
+  std::vector<std::pair<const char*, Type>> keys;
 };
 const std::vector<Signature>& Signatures() {
   static const std::vector<Signature> kSignatures = {
-      {FileKind::kClaims, "forcebench-claims", {"claims"}},
-      {FileKind::kBaseline, "forcebench-baseline", {"tolerances", "made_from"}},
-      {FileKind::kSweep, "", {"axes", "base"}},
-      {FileKind::kTune, "", {"training", "parameters"}},
-      {FileKind::kPreset, "", {"values", "controller"}},
+      {FileKind::kClaims, "forcebench-claims", {{"claims", Type::kArray}}},
+      {FileKind::kBaseline,
+       "forcebench-baseline",
+       {{"tolerances", Type::kObject}, {"made_from", Type::kAny}}},
+      {FileKind::kSweep, "", {{"axes", Type::kArray}, {"base", Type::kArray}}},
+      {FileKind::kTune, "", {{"training", Type::kArray}, {"parameters", Type::kArray}}},
+      {FileKind::kPreset, "", {{"values", Type::kObject}, {"controller", Type::kString}}},
   };
   return kSignatures;
+}
+
+bool Is(const json& j, Type t) {
+  switch (t) {
+    case Type::kArray:
+      return j.is_array();
+    case Type::kObject:
+      return j.is_object();
+    case Type::kString:
+      return j.is_string();
+    case Type::kAny:
+      return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -55,8 +74,8 @@ Classified ClassifyJson(const json& doc) {
   for (const Signature& s : Signatures()) {
     if (s.kind_value[0] != '\0' && doc.contains("kind") && doc["kind"] == s.kind_value)
       return {s.kind, "/kind"};
-    for (const char* k : s.keys)
-      if (doc.contains(k)) return {s.kind, std::string("/") + k};
+    for (const auto& [k, type] : s.keys)
+      if (doc.contains(k) && Is(doc[k], type)) return {s.kind, std::string("/") + k};
   }
   return {};
 }
