@@ -27,9 +27,11 @@ std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-// Half-width h of the centred moving average, in samples.
+// Half-width h of the centred moving average, in samples; bounded so that the conversion is
+// defined for any declared detrend_s (no series is near that long).
 std::size_t HalfWindow(const StabilityConfig& sc, double period_s) {
-  return static_cast<std::size_t>(std::max(1.0, std::round(sc.detrend_s / period_s / 2.0)));
+  const double h = std::round(sc.detrend_s / period_s / 2.0);
+  return static_cast<std::size_t>(std::min(std::max(1.0, h), 1e15));
 }
 
 // The first and last segment_fraction of the tracking window.
@@ -42,18 +44,37 @@ void Segments(const Window& w, const StabilityConfig& sc, Window* start, Window*
 // Sample k of n has its whole averaging window [k - h, k + h] inside the series.
 bool WholeWindow(std::size_t k, std::size_t n, std::size_t h) { return k >= h && k + h < n; }
 
-JudgedSamples Count(const double* t, std::size_t n, const MetricsConfig& cfg,
+// The judged samples of a series of n samples whose times time(k) do not decrease: those of
+// each segment [t0, t1), found by bisection, that have their whole averaging window. The one
+// count of both the verdict (the recorded times) and ShortestJudgedTicks (t_k = k·T).
+template <class Time>
+JudgedSamples Count(std::size_t n, const Time& time, const MetricsConfig& cfg,
                     const StabilityConfig& sc) {
   const std::size_t h = HalfWindow(sc, cfg.period_s);
+  // The first sample at or after x.
+  const auto first = [&](double x) {
+    std::size_t lo = 0, hi = n;
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (time(mid) < x)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  };
+  // Samples k of [w.t0, w.t1) with h <= k < n - h.
+  const auto judged = [&](const Window& w) -> std::size_t {
+    if (n < 2 * h + 1) return 0;
+    const std::size_t from = std::max(first(w.t0_s), h), to = std::min(first(w.t1_s), n - h);
+    return to > from ? to - from : 0;
+  };
   Window a, b;
   Segments(cfg.tracking, sc, &a, &b);
   JudgedSamples js;
   js.needed = 2 * h + 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!WholeWindow(k, n, h)) continue;
-    if (a.Contains(t[k])) ++js.start;
-    if (b.Contains(t[k])) ++js.end;
-  }
+  js.start = judged(a);
+  js.end = judged(b);
   return js;
 }
 
@@ -61,7 +82,8 @@ JudgedSamples Count(const double* t, std::size_t n, const MetricsConfig& cfg,
 
 JudgedSamples CountJudgedSamples(const std::vector<double>& t, const MetricsConfig& cfg,
                                  const StabilityConfig& sc) {
-  return Count(t.data(), t.size(), cfg, sc);
+  return Count(
+      t.size(), [&t](std::size_t k) { return t[k]; }, cfg, sc);
 }
 
 Tick ShortestJudgedTicks(double tracking_from_s, double period_s, const StabilityConfig& sc) {
@@ -74,16 +96,13 @@ Tick ShortestJudgedTicks(double tracking_from_s, double period_s, const Stabilit
   const double hi_s = tracking_from_s + (3.0 * h + 3.0) * period_s / sc.segment_fraction;
   const Tick lo = std::max<Tick>(1, static_cast<Tick>(std::floor(lo_s / period_s)) - 1);
   const Tick hi = static_cast<Tick>(std::ceil(hi_s / period_s)) + 2;
-  std::vector<double> t;
-  t.reserve(static_cast<std::size_t>(std::max<Tick>(hi, 0)));
+  const auto time = [period_s](std::size_t k) { return TickTime(static_cast<Tick>(k), period_s); };
   for (Tick n = lo; n <= hi; ++n) {
-    while (static_cast<Tick>(t.size()) < n)
-      t.push_back(TickTime(static_cast<Tick>(t.size()), period_s));
     MetricsConfig cfg;
     cfg.period_s = period_s;
     cfg.tracking = Window{tracking_from_s, TickTime(n, period_s)};
     if (!(cfg.tracking.t0_s < cfg.tracking.t1_s)) continue;
-    if (Count(t.data(), t.size(), cfg, sc).Enough()) return n;
+    if (Count(static_cast<std::size_t>(n), time, cfg, sc).Enough()) return n;
   }
   return 0;
 }
