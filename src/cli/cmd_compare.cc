@@ -42,18 +42,22 @@ void AddCompareCommand(CLI::App& app, int* exit_code) {
       "compare",
       "Two sets of runs side by side, OLD then NEW, per run and metric, with Δ = NEW − OLD and "
       "Δ % of OLD");
-  cmd->add_option("old", args->old_path,
+  cmd->add_option("OLD", args->old_path,
                   "the reference: a run folder or folder of run folders (results/)")
+      ->type_name("")
       ->required();
-  cmd->add_option("new", args->new_path,
+  cmd->add_option("NEW", args->new_path,
                   "the runs compared with it: a run folder or folder of run folders")
+      ->type_name("")
       ->required();
   cmd->add_option("--prefix", args->prefixes,
                   "PREFIX_OLD PREFIX_NEW: pair OLD's PREFIX_OLD<rest> with NEW's PREFIX_NEW<rest>")
+      ->type_name("PREFIX")
       ->expected(2);
   cmd->add_option("--metric", args->metrics,
                   "JSON pointer into metrics.json (repeatable; default: overshoot, RMSE, max "
-                  "error of the true force)");
+                  "error of the true force)")
+      ->type_name("POINTER");
   cmd->callback([args, exit_code] { *exit_code = DoCompare(*args); });
 }
 
