@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs the tests that signal, kill or race other processes N times in a row (default 20) while
-# busy loops keep every core loaded, and reports each failure. These tests wait for events
-# (a run started, a file appeared), never for a clock, so they must pass every time.
+# busy loops load the CPU (LOADS of them, default one per core), and reports each failure. These
+# tests wait for events (a run started, a file appeared), never for a clock, so they must pass
+# every time.
 #
-# usage: scripts/stress_event_tests.sh [N] [BUILD]   (defaults: 20, build)
+# usage: [LOADS=K] scripts/stress_event_tests.sh [N] [BUILD]   (defaults: 20, build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:-20}
@@ -19,7 +20,7 @@ for t in "${tests[@]}"; do
 done
 
 load=()
-for _ in $(seq "$(nproc)"); do
+for _ in $(seq "${LOADS:-$(nproc)}"); do
   (while :; do :; done) &
   load+=($!)
 done
@@ -39,5 +40,5 @@ for i in $(seq "$n"); do
   echo "stress: round $i of $n done, $failures failure(s) so far"
 done
 rm -rf "$log"
-echo "stress: $((n * ${#tests[@]})) test runs under $(nproc) busy loops, $failures failed"
+echo "stress: $((n * ${#tests[@]})) test runs under ${#load[@]} busy loop(s), $failures failed"
 [ "$failures" -eq 0 ]
