@@ -308,7 +308,7 @@ TEST(CliConventions, ParseErrorsAreOneLineWithTheVerbsHelp) {
       {"run", "forcebench: error: run: SCENARIO is required; see forcebench help run\n"},
       {"",
        "forcebench: error: give a command: run, validate, list, baseline, check, compare, "
-       "sweep, check-controller, tune, bench, help; see forcebench help\n"},
+       "sweep, check-controller, tune, bench, new, help; see forcebench help\n"},
       {"compare a b c",
        "forcebench: error: compare: unexpected argument \"c\"; see forcebench help compare\n"},
       // What is missing and what is misspelt: the misspelt option is named.
