@@ -25,26 +25,7 @@ cd "$tmp"
 passed=0
 failed=0
 
-# expect NAME RC TEXT CMD...: CMD exits with RC and its output (stdout and stderr) holds TEXT;
-# for RC 2, stderr is exactly one line.
-expect() {
-  local name="$1" rc="$2" text="$3"
-  shift 3
-  "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-  local got=$?
-  local lines
-  lines=$(wc -l <"$tmp/err.txt")
-  if [ "$got" -eq "$rc" ] && grep -qF -- "$text" "$tmp/out.txt" "$tmp/err.txt" &&
-    { [ "$rc" -ne 2 ] || [ "$lines" -eq 1 ]; }; then
-    passed=$((passed + 1))
-    echo "ok    $name"
-  else
-    failed=$((failed + 1))
-    echo "FAIL  $name: exit $got (expected $rc), expected to read: $text"
-    sed 's/^/      /' "$tmp/out.txt" "$tmp/err.txt" | tail -20
-  fi
-  [ "$rc" -ne 2 ] || sed 's/^/      /' "$tmp/err.txt"
-}
+source "$src/tests/support/expect.sh"
 
 real=$(readlink -f "$so")
 expect "the example exports only its entry points" 0 "3" \
