@@ -99,6 +99,14 @@ def anchors(rel):
     return names
 
 
+def report(bad, summary):
+    """Prints each finding, then the check's summary line; the exit code the findings give."""
+    for b in bad:
+        print(b)
+    print(summary)
+    return 1 if bad else 0
+
+
 def check_links():
     bad = []
     files = markdown_files(["README.md", "CHANGELOG.md", "docs"])
@@ -115,10 +123,7 @@ def check_links():
                 bad.append(f"{rel}: link to {t}: {dest} does not exist")
             elif anchor and dest.endswith(".md") and anchor not in anchors(dest):
                 bad.append(f"{rel}: link to {t}: {dest} has no heading with the anchor #{anchor}")
-    for b in bad:
-        print(b)
-    print(f"links: {len(files)} pages, {len(bad)} broken link(s)")
-    return 1 if bad else 0
+    return report(bad, f"links: {len(files)} pages, {len(bad)} broken link(s)")
 
 
 def check_markers():
@@ -131,10 +136,7 @@ def check_markers():
             if before != RUNNABLE and not NOT_RUNNABLE.fullmatch(before):
                 bad.append(f"{rel}:{line}: a sh block needs '{RUNNABLE}' or "
                            "'<!-- not-runnable: REASON -->' on the line before it")
-    for b in bad:
-        print(b)
-    print(f"markers: {n} sh blocks, {len(bad)} unmarked")
-    return 1 if bad else 0
+    return report(bad, f"markers: {n} sh blocks, {len(bad)} unmarked")
 
 
 def check_embedded():
@@ -150,10 +152,7 @@ def check_embedded():
                 bad.append(f"{rel}:{line}: {path} does not exist")
             elif read(path).rstrip("\n") != body.rstrip("\n"):
                 bad.append(f"{rel}:{line}: the block differs from {path}; paste the file again")
-    for b in bad:
-        print(b)
-    print(f"embedded: {n} blocks that quote a file, {len(bad)} differ")
-    return 1 if bad else 0
+    return report(bad, f"embedded: {n} blocks that quote a file, {len(bad)} differ")
 
 
 def tracked_files():
@@ -178,10 +177,7 @@ def check_words():
         for i, line in enumerate(text.split("\n"), 1):
             if pattern.search(line):
                 bad.append(f"{rel}:{i}: {line.strip()[:120]}")
-    for b in bad:
-        print(b)
-    print(f"words: {len(bad)} line(s) cite what the repository does not hold")
-    return 1 if bad else 0
+    return report(bad, f"words: {len(bad)} line(s) cite what the repository does not hold")
 
 
 def scratch_copy(build):
