@@ -857,6 +857,15 @@ def sweep_def(folder):
         return json.load(f)["sweep"]
 
 
+def load_sweep(inp, name):
+    """A sweep's folder, definition, summary rows, axes by name and base runs in first-seen order."""
+    d = inp.sweeps[name]
+    sw = sweep_def(d)
+    rows = read_csv(os.path.join(d, "summary.csv"))
+    bases = list(dict.fromkeys(r["base"] for r in rows))
+    return d, sw, rows, {a["name"]: a for a in sw["axes"]}, bases
+
+
 SYMBOLS = {"alpha": "α", "beta": "β", "sigma": "σ"}
 
 
@@ -897,10 +906,7 @@ def sweep_command(name, plot_args):
 
 
 def sigma_map_block(inp):
-    d = inp.sweeps["sigma-map"]
-    sw = sweep_def(d)
-    rows = read_csv(os.path.join(d, "summary.csv"))
-    axes = {a["name"]: a for a in sw["axes"]}
+    d, sw, rows, axes, _ = load_sweep(inp, "sigma-map")
     if set(axes) != {"T", "b_d", "sigma"} or "verdict" not in rows[0]:
         raise InputError("%s: the σ map's table needs the axes T, b_d, sigma and the metric "
                          "verdict" % d)
@@ -987,14 +993,7 @@ def pareto_front(points):
 
 
 def dahi_map_block(inp):
-    d = inp.sweeps["dahi-map"]
-    sw = sweep_def(d)
-    rows = read_csv(os.path.join(d, "summary.csv"))
-    bases = []
-    for r in rows:
-        if r["base"] not in bases:
-            bases.append(r["base"])
-    axes = {a["name"]: a for a in sw["axes"]}
+    d, sw, rows, axes, bases = load_sweep(inp, "dahi-map")
     pts = {b: [] for b in bases}
     for r in rows:
         if r["outcome"] == "completed" and r["stable"] == "true":
@@ -1089,14 +1088,7 @@ def percentile(vals, q):
 
 
 def monte_carlo_block(inp):
-    d = inp.sweeps["monte-carlo"]
-    sw = sweep_def(d)
-    rows = read_csv(os.path.join(d, "summary.csv"))
-    bases = []
-    for r in rows:
-        if r["base"] not in bases:
-            bases.append(r["base"])
-    axes = {a["name"]: a for a in sw["axes"]}
+    d, sw, rows, axes, bases = load_sweep(inp, "monte-carlo")
     stab = sw.get("stability", {})
     rule = ("completed with %s" % listing("%s ≤ %s over the tracking window" % (code(k), num(v))
                                          for k, v in stab.items())) if stab else "completed"
